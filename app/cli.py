@@ -35,6 +35,63 @@ def _print_json(obj) -> None:
 
 # --- service commands (lead) -------------------------------------------------------------
 
+
+def _settings():
+    from app.config import SettingsError, get_settings
+    try:
+        return get_settings()
+    except SettingsError as exc:
+        _fail(str(exc))
+
+
+@db_app.command("upgrade")
+def db_upgrade(revision: str = typer.Argument("head", help="Alembic revision")) -> None:
+    """Migrate the database (COGITO_DATABASE_URL) to the newest schema."""
+    from app.migrate import upgrade
+    settings = _settings()
+    upgrade(settings.database_url, revision)
+    typer.echo(f"database at {revision}: {settings.database_url}")
+
+
+@app.command()
+def serve(host: Optional[str] = typer.Option(None, help="default COGITO_HOST (127.0.0.1)"),
+          port: Optional[int] = typer.Option(None, help="default COGITO_PORT (8000)"),
+          api_workers: int = typer.Option(1, "--api-workers", min=1, help="uvicorn worker processes")) -> None:
+    """Migrate, then serve the API and (unless COGITO_EMBEDDED_WORKER=0) a job consumer."""
+    import subprocess
+
+    import uvicorn
+
+    from app.migrate import upgrade
+    settings = _settings()
+    upgrade(settings.database_url)
+    consumer = None
+    if settings.embedded_worker and settings.queue_backend != "immediate":
+        consumer = subprocess.Popen([sys.executable, "-m", "app.cli", "worker"])
+    try:
+        uvicorn.run("app.main:app", host=host or settings.host, port=port or settings.port,
+                    workers=api_workers, log_level="info", access_log=False)
+    finally:
+        if consumer is not None:
+            consumer.terminate()
+            try:
+                consumer.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                consumer.kill()
+
+
+@app.command()
+def worker(workers: Optional[int] = typer.Option(None, min=1, help="worker processes (default COGITO_WORKERS)")) -> None:
+    """Run a job consumer only (Huey, worker processes, plus the janitor that retries orphaned jobs)."""
+    import logging
+
+    from app.jobs import run_consumer
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    settings = _settings()
+    if settings.queue_backend == "immediate":
+        _fail("COGITO_QUEUE_BACKEND=immediate runs jobs inside the API; there is nothing to consume")
+    run_consumer(settings, workers)
+
 # --- import (importer) -------------------------------------------------------------------
 
 # --- probcog -----------------------------------------------------------------------------

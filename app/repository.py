@@ -1,0 +1,148 @@
+"""The plan library's repository layer: every read and write of plans, versions and how-tos.
+
+Routes, jobs, benchmarks and tests fill and browse the library only through these functions, so
+the rules live in one place: versions are numbered 1, 2, ... per plan (unique), a new version
+updates the plan's ``latest_version`` and status in the same transaction, and listing pages
+always come with the total.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from typing import Any, Sequence
+
+from sqlalchemy import func, or_, select, update
+from sqlalchemy.orm import Session
+
+from app.models import FormalInstructions, HowTo, Plan, PlanStatus, PlanVersion
+
+
+class NotFound(LookupError):
+    """The requested row does not exist; the message says which."""
+
+
+@dataclass(frozen=True)
+class Page:
+    items: Sequence[Any]
+    total: int
+    limit: int
+    offset: int
+
+
+def signature_of(params: dict[str, Any] | None) -> str:
+    """A canonical parameter signature ("meal=breakfast;persons=3") so equal commands match."""
+    if not params:
+        return ""
+    parts = []
+    for key in sorted(params):
+        value = params[key]
+        if isinstance(value, (list, tuple)):
+            value = len(value) if key == "persons" else ",".join(map(str, value))
+        parts.append(f"{key}={value}")
+    return ";".join(parts)
+
+
+# --- how-tos ----------------------------------------------------------------------------
+
+
+def content_digest(steps: list[Any]) -> str:
+    return hashlib.sha256(json.dumps(steps, sort_keys=True, ensure_ascii=False).encode()).hexdigest()
+
+
+def upsert_howto(session: Session, *, source: str, title: str, steps: list[Any]) -> HowTo:
+    """Store a how-to once per (source, content); a re-import of the same page reuses the row."""
+    digest = content_digest(steps)
+    row = session.scalar(select(HowTo).where(HowTo.source == source, HowTo.content_digest == digest))
+    if row is None:
+        row = HowTo(source=source, content_digest=digest, title=title, steps=steps)
+        session.add(row)
+        session.flush()
+    return row
+
+
+def add_formal_instructions(session: Session, howto: HowTo, *, task_concept: str, formal: dict[str, Any],
+                            missing_roles: dict[str, Any]) -> FormalInstructions:
+    row = FormalInstructions(howto_id=howto.id, task_concept=task_concept, formal=formal, missing_roles=missing_roles)
+    session.add(row)
+    session.flush()
+    return row
+
+
+# --- plans ------------------------------------------------------------------------------
+
+
+def create_plan(session: Session, *, task_concept: str, signature: str = "", scene: str = "", title: str = "",
+                howto_id: int | None = None, status: PlanStatus = PlanStatus.imported) -> Plan:
+    plan = Plan(task_concept=task_concept, signature=signature, scene=scene, title=title, howto_id=howto_id,
+                status=status, latest_version=0)
+    session.add(plan)
+    session.flush()
+    return plan
+
+
+def add_version(session: Session, plan: Plan, *, plan_json: dict[str, Any], status: PlanStatus | None = None,
+                parent_version: int | None = None, projected_duration: float | None = None,
+                flaws: list[Any] | None = None, transformations: list[Any] | None = None) -> PlanVersion:
+    """Append version ``latest + 1``; the row lock / unique constraint keeps numbers unique under races."""
+    if parent_version is not None and not (1 <= parent_version <= plan.latest_version):
+        raise ValueError(f"plan {plan.id} has no version {parent_version} to derive from")
+    number = plan.latest_version + 1
+    # Compare-and-set on latest_version: a concurrent writer makes this update match no row.
+    result = session.execute(update(Plan).where(Plan.id == plan.id, Plan.latest_version == plan.latest_version)
+                             .values(latest_version=number, **({"status": status} if status else {})))
+    if result.rowcount != 1:
+        raise RuntimeError(f"plan {plan.id} was changed concurrently; retry")
+    version = PlanVersion(plan_id=plan.id, version=number, parent_version=parent_version, plan_json=plan_json,
+                          projected_duration=projected_duration, flaws=flaws or [],
+                          transformations=transformations or [])
+    session.add(version)
+    session.flush()
+    session.refresh(plan)
+    return version
+
+
+def get_plan(session: Session, plan_id: int) -> Plan:
+    plan = session.get(Plan, plan_id)
+    if plan is None:
+        raise NotFound(f"plan {plan_id} does not exist")
+    return plan
+
+
+def list_plans(session: Session, *, task_concept: str | None = None, status: PlanStatus | None = None,
+               q: str | None = None, scene: str | None = None, limit: int = 20, offset: int = 0) -> Page:
+    conditions = []
+    if task_concept:
+        conditions.append(Plan.task_concept == task_concept)
+    if status:
+        conditions.append(Plan.status == status)
+    if scene:
+        conditions.append(Plan.scene == scene)
+    if q:
+        pattern = f"%{q.lower()}%"
+        conditions.append(or_(func.lower(Plan.title).like(pattern), func.lower(Plan.task_concept).like(pattern)))
+    total = session.scalar(select(func.count()).select_from(Plan).where(*conditions)) or 0
+    items = session.scalars(select(Plan).where(*conditions).order_by(Plan.id.desc()).limit(limit).offset(offset)).all()
+    return Page(items=items, total=total, limit=limit, offset=offset)
+
+
+def find_plans_by_command(session: Session, task_concept: str, signature: str, scene: str = "") -> Sequence[Plan]:
+    """The plan library lookup: plans for this command, best status first, newest first."""
+    order = {PlanStatus.optimized: 0, PlanStatus.debugged: 1, PlanStatus.flawed: 2, PlanStatus.imported: 3}
+    plans = session.scalars(select(Plan).where(Plan.task_concept == task_concept, Plan.signature == signature,
+                                               Plan.scene == scene)).all()
+    return sorted(plans, key=lambda p: (order[p.status], -p.id))
+
+
+def list_versions(session: Session, plan_id: int) -> Sequence[PlanVersion]:
+    get_plan(session, plan_id)
+    return session.scalars(select(PlanVersion).where(PlanVersion.plan_id == plan_id)
+                           .order_by(PlanVersion.version)).all()
+
+
+def get_version(session: Session, plan_id: int, number: int) -> PlanVersion:
+    get_plan(session, plan_id)
+    row = session.scalar(select(PlanVersion).where(PlanVersion.plan_id == plan_id, PlanVersion.version == number))
+    if row is None:
+        raise NotFound(f"plan {plan_id} has no version {number}")
+    return row
