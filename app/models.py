@@ -100,6 +100,8 @@ class Plan(Base):
     __table_args__ = (
         Index("ix_plans_command", "task_concept", "signature", "scene"),
         Index("ix_plans_status_id", "status", "id"),
+        Index("ix_plans_task_status_id", "task_concept", "status", "id"),
+        Index("ix_plans_scene_id", "scene", "id"),
     )
 
     id: Mapped[int] = mapped_column(primary_key=True)

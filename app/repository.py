@@ -119,8 +119,8 @@ def list_plans(session: Session, *, task_concept: str | None = None, status: Pla
     if scene:
         conditions.append(Plan.scene == scene)
     if q:
-        pattern = f"%{q.lower()}%"
-        conditions.append(or_(func.lower(Plan.title).like(pattern), func.lower(Plan.task_concept).like(pattern)))
+        pattern = "%" + q.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_") + "%"
+        conditions.append(or_(Plan.title.ilike(pattern, escape="\\"), Plan.task_concept.ilike(pattern, escape="\\")))
     total = session.scalar(select(func.count()).select_from(Plan).where(*conditions)) or 0
     items = session.scalars(select(Plan).where(*conditions).order_by(Plan.id.desc()).limit(limit).offset(offset)).all()
     return Page(items=items, total=total, limit=limit, offset=offset)

@@ -4,7 +4,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from app.models import JobState, PlanStatus
 
@@ -86,3 +86,43 @@ class HealthOut(BaseModel):
     database: str
     queue: str
     queue_backend: str
+
+
+class PlanContext(BaseModel):
+    persons: list[str] = Field(default_factory=list, max_length=12, examples=[["Anna", "Bert", "Dorothy"]])
+    meal: str | None = Field(None, max_length=50, examples=["breakfast"])
+    scene: str = Field("kitchen", max_length=100, pattern=r"^[a-z][a-z0-9_]*$", examples=["kitchen"])
+
+
+class PlanCreate(BaseModel):
+    """A how-to to turn into a plan: a URL to fetch, or the text itself (one step per line)."""
+
+    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [
+        {"url": "https://www.wikihow.com/Set-a-Table", "context": {"persons": ["Anna", "Bert"], "meal": "breakfast"}},
+        {"text": "Place the place mat in front of the chair.\nPlace the plate on the place mat.",
+         "title": "How to Set a Table"}]})
+
+    url: str | None = Field(None, max_length=2048, pattern=r"^https?://", description="http(s) URL of a how-to page")
+    text: str | None = Field(None, min_length=1, max_length=100_000)
+    title: str | None = Field(None, max_length=500)
+    context: PlanContext = Field(default_factory=PlanContext)
+
+    @model_validator(mode="after")
+    def _one_source(self) -> "PlanCreate":
+        if (self.url is None) == (self.text is None):
+            raise ValueError("give exactly one of 'url' or 'text'")
+        return self
+
+
+class JobAccepted(BaseModel):
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"job_id": "4a1f0c2e-7d0b-4f61-9a57-2b1f2f3c9d10", "status_url": "/api/v1/jobs/4a1f0c2e-7d0b-4f61-9a57-2b1f2f3c9d10"}]})
+
+    job_id: str
+    status_url: str
+
+
+class PlanCreated(BaseModel):
+    job_id: str
+    plan: PlanOut
+    version: int

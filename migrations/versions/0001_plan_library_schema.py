@@ -2,7 +2,7 @@
 
 Revision ID: 0001
 Revises: 
-Create Date: 2026-12-14 00:01:08.254358
+Create Date: 2026-12-14 00:08:25.407358
 """
 from alembic import op
 import sqlalchemy as sa
@@ -76,7 +76,9 @@ def upgrade() -> None:
     with op.batch_alter_table('plans', schema=None) as batch_op:
         batch_op.create_index('ix_plans_command', ['task_concept', 'signature', 'scene'], unique=False)
         batch_op.create_index(batch_op.f('ix_plans_howto_id'), ['howto_id'], unique=False)
+        batch_op.create_index('ix_plans_scene_id', ['scene', 'id'], unique=False)
         batch_op.create_index('ix_plans_status_id', ['status', 'id'], unique=False)
+        batch_op.create_index('ix_plans_task_status_id', ['task_concept', 'status', 'id'], unique=False)
 
     op.create_table('jobs',
     sa.Column('id', sa.String(length=36), nullable=False),
@@ -139,7 +141,9 @@ def downgrade() -> None:
 
     op.drop_table('jobs')
     with op.batch_alter_table('plans', schema=None) as batch_op:
+        batch_op.drop_index('ix_plans_task_status_id')
         batch_op.drop_index('ix_plans_status_id')
+        batch_op.drop_index('ix_plans_scene_id')
         batch_op.drop_index(batch_op.f('ix_plans_howto_id'))
         batch_op.drop_index('ix_plans_command')
 

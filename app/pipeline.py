@@ -1,0 +1,95 @@
+"""The whole chain in one place: URL/text → formal instructions → plan → plan library.
+
+Stages built so far: import (fetch, extract, parse, senses, concepts) and plan generation.
+Parameter inference (probcog) and the criticize–revise planner (projection, flaws,
+transformations) join here when their issues land; until then a plan made by a job is stored
+with status ``imported`` and no projected duration — it has not been run in simulation.
+"""
+from __future__ import annotations
+
+import dataclasses
+from typing import Any
+
+from app.config import Settings
+from app.jobs import JobContext, JobError, job_handler
+from app.models import PlanStatus
+
+PLAN_JOB = "plan"
+
+
+@dataclasses.dataclass(frozen=True)
+class PlanRequest:
+    """What a user asks for: a how-to (URL or text) and the context the plan is for."""
+
+    url: str | None = None
+    text: str | None = None
+    title: str | None = None
+    persons: tuple[str, ...] = ()
+    meal: str | None = None
+    scene: str = "kitchen"
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> "PlanRequest":
+        ctx = data.get("context") or {}
+        return cls(url=data.get("url"), text=data.get("text"), title=data.get("title"),
+                   persons=tuple(ctx.get("persons") or ()), meal=ctx.get("meal"), scene=ctx.get("scene") or "kitchen")
+
+    @property
+    def source(self) -> str:
+        import hashlib
+        if self.url:
+            return self.url
+        return "text:" + hashlib.sha256((self.text or "").encode()).hexdigest()
+
+
+def fetch_limits(settings: Settings):
+    from app.importer.fetch import FetchLimits
+    return FetchLimits(connect_timeout=settings.fetch_timeout_connect, read_timeout=settings.fetch_timeout_read,
+                       max_bytes=settings.fetch_max_bytes, max_redirects=settings.fetch_max_redirects,
+                       allow_hosts=settings.allow_hosts)
+
+
+def import_howto(request: PlanRequest, settings: Settings):
+    """The importer stage: a FormalHowTo, or an ImporterError saying what was wrong."""
+    from app.importer.service import import_text, import_url
+    if request.url:
+        return import_url(request.url, limits=fetch_limits(settings), model=settings.spacy_model)
+    return import_text(request.text or "", title=request.title, model=settings.spacy_model)
+
+
+def formal_to_json(formal) -> dict[str, Any]:
+    return dataclasses.asdict(formal)
+
+
+@job_handler(PLAN_JOB)
+def run_plan_job(ctx: JobContext, data: dict[str, Any]) -> None:
+    from app import repository as repo
+    from app.importer.errors import ImporterError
+    from app.planlib.generate import plan_from_howto
+    from app.planlib.serialize import plan_to_dict
+
+    request = PlanRequest.from_json(data)
+    ctx.progress("import", 0.05, f"importing {request.url or 'text'}")
+    try:
+        formal = import_howto(request, ctx.settings)
+    except ImporterError as exc:
+        raise JobError(str(exc)) from exc
+    ctx.progress("import", 0.5, f"{len(formal.actions)} actions from {len(formal.steps)} steps",
+                 {"actions": len(formal.actions), "missing": {k: list(v) for k, v in formal.missing.items()}})
+    plan = plan_from_howto(formal)
+    plan_json = plan_to_dict(plan)
+    ctx.progress("plan", 0.8, "plan generated from the formal instructions")
+
+    def write(session) -> dict[str, Any]:
+        howto = repo.upsert_howto(session, source=request.source, title=formal.title,
+                                  steps=[s.text for s in formal.steps])
+        repo.add_formal_instructions(session, howto, task_concept=formal.task, formal=formal_to_json(formal),
+                                     missing_roles={k: list(v) for k, v in formal.missing.items()})
+        row = repo.create_plan(session, task_concept=formal.task, signature=repo.signature_of(
+            {"persons": list(request.persons), "meal": request.meal} if request.persons or request.meal else None),
+            scene=request.scene, title=formal.title, howto_id=howto.id, status=PlanStatus.imported)
+        version = repo.add_version(session, row, plan_json=plan_json)
+        return {"plan_id": row.id, "version": version.version, "howto_id": howto.id,
+                "actions": len(formal.actions), "status": PlanStatus.imported.value}
+
+    ctx.commit_result(write)
