@@ -96,6 +96,44 @@ def worker(workers: Optional[int] = typer.Option(None, min=1, help="worker proce
 
 # --- probcog -----------------------------------------------------------------------------
 
+
+@probcog_app.command("query")
+def probcog_query(
+        model: str = typer.Option(..., "--model", help="our YAML, a ProbCog .blnd, a directory, or 'table_setting'"),
+        evidence: Optional[Path] = typer.Option(None, "--evidence", help="file of ground atoms, one a line"),
+        query: list[str] = typer.Option(..., "--query", help="atom pattern, e.g. usesAnyIn(P1,?u,M); repeatable"),
+        method: str = typer.Option("auto", "--method", help="auto | exact | sampling"),
+        samples: int = typer.Option(10000, "--samples", min=1), seed: int = typer.Option(0, "--seed"),
+        as_json: bool = typer.Option(False, "--json", help="print one JSON object")) -> None:
+    """Probabilities of the ground atoms matching the query patterns, given the evidence."""
+    from app.probcog.database import Database
+    from app.probcog.errors import ProbcogError
+    from app.probcog.service import load_model, query as run_query
+    try:
+        bln = load_model(model)
+        ev = Database.from_file(evidence) if evidence is not None else Database()
+        result = run_query(bln, ev, query, method=method, samples=samples, seed=seed)
+    except ProbcogError as exc:
+        _fail(str(exc))
+    if as_json:
+        _print_json({"results": result.results, "method": result.method, "seconds": round(result.seconds, 4),
+                     "algorithm": result.algorithm, "ess": result.ess})
+        return
+    width = max(len(k) for k in result.results)
+    for key, p in result.results.items():
+        typer.echo(f"{key:<{width}}  {p:.4f}")
+    ess = f", ESS {result.ess:.0f}" if result.ess is not None else ""
+    typer.echo(f"({result.method}: {result.algorithm}, {result.seconds:.3f} s{ess})")
+
+
+@bench_app.command("probcog")
+def bench_probcog(as_json: bool = typer.Option(False, "--json", help="print one JSON object")) -> None:
+    """BLN inference: query1 latency (exact, sampling), learning time, 6 persons on 4 vs 6 seats."""
+    from app.bench.probcog import run
+    result = run(as_json=as_json)
+    if as_json:
+        _print_json(result)
+
 # --- bench -------------------------------------------------------------------------------
 
 

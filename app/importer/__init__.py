@@ -1,0 +1,1 @@
+"""The instruction importer (PLANIMPORTER): how-to URL or text -> formal instructions."""

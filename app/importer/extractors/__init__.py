@@ -1,0 +1,1 @@
+"""One reader per kind of page markup; ``app.importer.extract`` chooses among them."""

@@ -1,0 +1,89 @@
+"""What the parser asks WordNet and the importer's word lists (``data/prepositions.tsv``).
+
+One small facade so the parser's rules read as linguistics ("is this a verb in its base form?",
+"does this compound name a physical thing?") rather than as WordNet calls.
+"""
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+from nltk.corpus.reader.wordnet import WordNetCorpusReader
+from spacy.tokens import Token
+
+_DATA = Path(__file__).with_name("data")
+# lexicographer files of things a robot can touch (compounds must name one of these)
+PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.object", "noun.plant",
+                      "noun.animal", "noun.body"})
+_LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
+
+
+@functools.lru_cache(maxsize=1)
+def _prepositions() -> dict[str, str]:
+    table = {}
+    for line in (_DATA / "prepositions.tsv").read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            words, kind = line.split("\t")
+            table[words] = kind
+    return table
+
+
+class Lexicon:
+    """WordNet look-ups of the parser, cached (each is asked many times per how-to)."""
+
+    def __init__(self, wordnet: WordNetCorpusReader) -> None:
+        self.wn = wordnet
+        self.has_verb = functools.lru_cache(maxsize=8192)(self._has_verb)
+        self.has_noun = functools.lru_cache(maxsize=8192)(self._has_noun)
+        self.noun_lemma = functools.lru_cache(maxsize=8192)(self._noun_lemma)
+        self.verb_lemma = functools.lru_cache(maxsize=8192)(self._verb_lemma)
+        self.is_base_verb = functools.lru_cache(maxsize=8192)(self._is_base_verb)
+        self.physical_compound = functools.lru_cache(maxsize=8192)(self._physical_compound)
+
+    def _has_verb(self, lemma: str) -> bool:
+        return bool(self.wn.lemmas(lemma, "v"))
+
+    def _has_noun(self, lemma: str) -> bool:
+        return bool(self.wn.synsets(lemma, "n"))
+
+    def _noun_lemma(self, lemma: str) -> str:
+        if self.wn.lemmas(lemma, "n"):
+            return lemma
+        return self.wn.morphy(lemma, "n") or lemma
+
+    def _verb_lemma(self, lemma: str) -> str:
+        if self.wn.lemmas(lemma, "v"):
+            return lemma
+        return self.wn.morphy(lemma, "v") or lemma
+
+    def _is_base_verb(self, word: str) -> bool:
+        """A verb in its base form (a sentence-initial one is then the imperative verb)."""
+        return word.isalpha() and bool(self.wn.lemmas(word, "v")) and self.wn.morphy(word, "v") == word
+
+    def _physical_compound(self, lemma: str) -> bool:
+        return "_" in lemma and any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
+
+    def lexnames(self, lemma: str, pos: str = "n", top: int = 3) -> list[str]:
+        return [s.lexname() for s in self.wn.synsets(lemma, pos)[:top]]
+
+    @staticmethod
+    def complex_preposition(words: str) -> str | None:
+        return _prepositions().get(words)
+
+    @staticmethod
+    def discourse_marker(text: str) -> bool:
+        low = text.lower()
+        return any(low.startswith(w) for w, kind in _prepositions().items() if kind == "discourse")
+
+    def circumstantial(self, prep: str, landmark: Token) -> bool:
+        """A prepositional phrase that is no post-condition: "to your taste", "for each person",
+        "at the earliest time" (manner, beneficiary, time)."""
+        lemma = self.noun_lemma(landmark.lemma_.lower())
+        names = self.lexnames(lemma)
+        if not names:
+            return False
+        if any(c.dep_ == "poss" for c in landmark.children) and names[0] not in _LOCATIVE:
+            return True
+        if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
+            return True
+        return prep in ("at", "on", "during") and "noun.time" in names

@@ -1,0 +1,148 @@
+"""Amounts, counts, fill levels, temperatures and durations read off a dependency parse.
+
+The vocabulary (unit names, number words) lives in ``data/units.tsv`` and ``data/numbers.tsv`` so a
+new unit is a data edit.  Everything here works on spaCy tokens and returns :class:`Quant` values in
+the gold format's units (``milliliter``, ``teaspoon``, ``piece``, ``full``, ``celsius``, ``minute``).
+"""
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from spacy.tokens import Token
+
+from app.importer.types import Quant
+
+_DATA = Path(__file__).with_name("data")
+_NUMBER = re.compile(r"^(\d+(?:[.,]\d+)?)$")
+_FRACTION = re.compile(r"^(\d+)/(\d+)(?:st|nd|rd|th|ths|rds|nds|s)?$")
+_RANGE = re.compile(r"^(\d+(?:\.\d+)?)[-–](\d+(?:\.\d+)?)$")
+_GLUED = re.compile(r"^(\d+(?:\.\d+)?)([a-z]+)$")   # "400ml"
+_TEMPERATURE = re.compile(
+    r"(\d+(?:\.\d+)?)\s*(?:°|º|degrees?|deg\.?)\s*(f|c|fahrenheit|celsius|centigrade)\b"
+    r"|(\d+(?:\.\d+)?)\s*°?\s*(f|c)\b(?=[\s).,;]|$)",
+    re.IGNORECASE,
+)
+
+
+@dataclass(frozen=True)
+class Unit:
+    name: str       # gold-format unit name, "-" for indefinite-amount words
+    kind: str       # amount | time | indefinite
+
+
+def _rows(name: str) -> list[list[str]]:
+    rows = []
+    for line in (_DATA / name).read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            rows.append(line.split("\t"))
+    return rows
+
+
+@functools.lru_cache(maxsize=1)
+def units() -> dict[str, Unit]:
+    return {r[0]: Unit(r[1], r[2]) for r in _rows("units.tsv")}
+
+
+@functools.lru_cache(maxsize=1)
+def number_words() -> dict[str, float]:
+    return {r[0]: float(r[1]) for r in _rows("numbers.tsv")}
+
+
+def unit_of(tok: Token) -> Unit | None:
+    """The unit a noun token names ("cups" -> cup, "ml" -> milliliter), else None."""
+    for form in (tok.lower_, tok.lemma_.lower(), tok.lower_.rstrip("s")):
+        if form in units():
+            return units()[form]
+    return None
+
+
+def number_value(tok: Token, *, allow_article: bool = False) -> float | None:
+    """The value of a number token: digits, fractions ("3/4", "3/5ths"), number words."""
+    text = tok.lower_
+    if m := _NUMBER.match(text):
+        return float(m.group(1).replace(",", "."))
+    if m := _FRACTION.match(text):
+        den = int(m.group(2))
+        return round(int(m.group(1)) / den, 4) if den else None
+    if text in ("a", "an") and not allow_article:
+        return None
+    return number_words().get(text)
+
+
+def glued(tok: Token) -> Quant | None:
+    """A number glued to its unit in one token: "400ml", "2l"."""
+    m = _GLUED.match(tok.lower_)
+    if m and m.group(2) in units() and units()[m.group(2)].kind != "indefinite":
+        return Quant(float(m.group(1)), units()[m.group(2)].name)
+    return None
+
+
+def count_of(noun: Token) -> tuple[float, float | None] | None:
+    """The number (or range) modifying a noun: "3 tea bags", "1 to 2 teaspoons", "3 or 4", "10-15"."""
+    for child in noun.children:
+        if child.dep_ not in ("nummod", "quantmod", "det", "amod", "compound") or child.i > noun.i:
+            continue
+        if m := _RANGE.match(child.lower_):
+            return float(m.group(1)), float(m.group(2))
+        value = number_value(child, allow_article=child.dep_ == "det" and unit_of(noun) is not None)
+        if value is None:
+            continue
+        lower = [number_value(q) for q in child.children if q.dep_ == "quantmod" and q.i < child.i]
+        lower += [number_value(q) for q in noun.children if q.dep_ == "quantmod" and q.i < child.i]
+        lower = [v for v in lower if v is not None]
+        if lower:
+            return lower[0], value
+        upper = [number_value(c) for c in child.children if c.dep_ == "conj"]
+        upper = [v for v in upper if v is not None]
+        if upper:
+            return value, upper[0]
+        return value, None
+    return None
+
+
+def quant(value: float, upper: float | None, unit: str, of: str | None = None) -> Quant:
+    return Quant(value=value, unit=unit, upper=upper, of=of)
+
+
+def fill_level(tokens: list[Token]) -> Quant | None:
+    """"3/4 full", "half full", "3/5ths full of cereal": a fill level (unit ``full``)."""
+    for i, tok in enumerate(tokens):
+        if tok.lower_ != "full":
+            continue
+        for prev in reversed(tokens[max(0, i - 3):i]):
+            value = number_value(prev)
+            if value is not None:
+                return Quant(value, "full")
+    return None
+
+
+def temperatures(text: str) -> tuple[Quant, ...]:
+    """"350 degrees F (175 degrees C)" gives two entries, as the gold format asks."""
+    found = []
+    for m in _TEMPERATURE.finditer(text):
+        value, scale = (m.group(1), m.group(2)) if m.group(1) else (m.group(3), m.group(4))
+        unit = "fahrenheit" if scale.lower().startswith("f") else "celsius"
+        found.append(Quant(float(value), unit))
+    return tuple(found)
+
+
+def duration(noun: Token) -> Quant | None:
+    """A duration headed by a time unit ("10 minutes", "a couple of hours", "10 to 15 minutes")."""
+    unit = unit_of(noun)
+    if unit is not None and unit.kind == "time":
+        counted = count_of(noun)
+        if counted is None:
+            return None
+        return Quant(counted[0], unit.name, counted[1])
+    # "a couple of hours": the number word heads, the unit hangs below "of"
+    value = number_value(noun)
+    for child in noun.children:
+        if child.dep_ == "prep" and child.lower_ == "of":
+            for obj in child.children:
+                u = unit_of(obj)
+                if obj.dep_ == "pobj" and u is not None and u.kind == "time" and value is not None:
+                    return Quant(value, u.name)
+    return None

@@ -1,0 +1,731 @@
+# cogito's additions to the KnowRob class tree; tools/build_ontology.py merges them with the
+# KnowRob extract into data/household.ttl.  Names follow Cyc's conventions (CamelCase,
+# "-Disambiguator" suffix) so they read like the KnowRob/OpenCyc names around them.
+#
+# classes:        new classes (cogito namespace): name -> [parents...] or {parents, label}
+# extra_parents:  additional superclasses of existing KnowRob classes
+# household_roots: classes whose subtrees count as household concepts (mapping fallback)
+# roles / actions / relations / prepositions / refinements / physical: see the keys' comments
+
+classes:
+  # --- markers: what counts as a household concept ------------------------------------------
+  HouseholdConcept: {parents: [], label: "household concept"}
+  HouseholdObject: {parents: [HouseholdConcept], label: "household object"}
+  HouseholdAction: {parents: [HouseholdConcept], label: "household action"}
+  HouseholdRegion: {parents: [HouseholdConcept], label: "region of a household object"}
+  HouseholdQuantity: {parents: [HouseholdConcept], label: "household amount or setting"}
+
+  # --- vessels, containers, tableware -------------------------------------------------------
+  Bottle: [ContainerArtifact]
+  Jar: [ContainerArtifact]
+  Can-Container: {parents: [PackagingContainerProduct], label: "can, tin"}
+  Packet: {parents: [PackagingContainerProduct], label: "packet, package"}
+  Carton: {parents: [PackagingContainerProduct], label: "carton"}
+  Jug: [ServingVessel]
+  HotBeveragePot: {parents: [ServingVessel], label: "pot for a hot drink"}
+  Teapot: [HotBeveragePot]
+  CoffeePot: [HotBeveragePot]
+  Teacup: [Cup]
+  SugarBowl: [Bowl-Serving]
+  SoupBowl: [Bowl-Eating]
+  SaladBowl: [Bowl-Serving]
+  SoupPlate: [DinnerPlate]
+  DessertPlate: [EatingVessel]
+  Tableware: {parents: [Artifact], label: "tableware: dishes and cutlery"}
+  SaucePan: {parents: [StoveTopCookingPot], label: "saucepan"}
+  Wok: [CookingVessel]
+  BakingSheet: {parents: [CookingVessel], label: "baking sheet, cookie sheet"}
+  Casserole: [CookingVessel]
+  Griddle: [CookingVessel]
+  ElectricKettle: [Kettle, ElectricalHouseholdAppliance, HeatingDevice]
+  WineGlass: [DrinkingGlass]
+  Lid-Pot: {parents: [ContainerLid], label: "lid of a pot"}
+  LunchBox: [Box-Container]
+  Basket: [ContainerArtifact]
+  Bucket: [ContainerArtifact]
+  Thermos-Flask: [Thermos]
+  IceCubeTray: [Tray]
+  DishRack: {parents: [Rack-Holder], label: "dish rack, drying rack"}
+  Shelf: [StorageConstruct]
+
+  # --- utensils, tools, appliances ------------------------------------------------------------
+  Ladle: [CookingUtensil]
+  CuttingBoard: {parents: [FoodOrDrinkPreparationDevice], label: "cutting board, chopping board"}
+  Peeler: [CookingUtensil]
+  Grater: [CookingUtensil]
+  RollingPin: [CookingUtensil]
+  Sieve: [StrainerForCooking]
+  Funnel: [CookingUtensil]
+  Corkscrew: [BottleOpener]
+  ChopStick: {parents: [FoodUtensil], label: "chopstick"}
+  ServingSpoon: [Spoon]
+  MeasuringSpoon: {parents: [Spoon, FoodOrDrinkPreparationDevice], label: "measuring spoon"}
+  Straw-Drinking: {parents: [FoodUtensil], label: "drinking straw"}
+  OvenMitt: {parents: [TextileArtifact, HandTool], label: "oven mitt, pot holder"}
+  Apron: [TextileArtifact]
+  DishTowel: [ClothTowel]
+  Clock: [PhysicalDevice]
+  Timer-Device: {parents: [PhysicalDevice], label: "kitchen timer"}
+  ElectricalToaster: {parents: [ElectricalHouseholdAppliance, HeatingDevice], label: "toaster"}
+  CookingRange: {parents: [HouseholdAppliance, HeatingDevice, FurniturePiece], label: "stove, cooking range"}
+  Blender: [ElectricMixer]
+  FoodProcessor: [ElectricMixer]
+  Freezer: [RefrigeratedStorageDevice]
+  Grill-Cooking: {parents: [HeatingDevice], label: "grill"}
+  DetergentTab: {parents: [CleaningSubstance], label: "dishwasher tablet"}
+  Detergent: [CleaningSubstance]
+  Brush-Cleaning: {parents: [CleaningImplement], label: "brush, scrubbing brush"}
+  Dishcloth: [CleaningImplement, TextileArtifact]
+  PowerCord: [ElectricalComponent]
+  LightSwitch: [Button-ControlDevice]
+  Candle: [PhysicalDevice]
+  Vase-Flower: [Vase]
+  Stool-Seat: {parents: [Person-SupportingFurniture], label: "stool"}
+  Bench-Seat: {parents: [Person-SupportingFurniture], label: "bench"}
+  Sideboard: [Cabinet-PieceOfFurniture]
+  Highchair: [Chair-PieceOfFurniture]
+  ArmChair: [Chair-PieceOfFurniture]
+  Tablet-Pellet: {parents: [SolidTangibleThing], label: "tablet, small compressed cake"}
+  Faucet-Kitchen: [Tap-FlowControlDevice]
+
+  # --- foods and drinks ----------------------------------------------------------------------
+  Fruit: {parents: [EdibleFruit], label: "fruit"}
+  Apple: [EdibleFruit]
+  Banana: [EdibleFruit]
+  Orange-Fruit: {parents: [EdibleFruit], label: "orange"}
+  Lemon: [EdibleFruit]
+  Strawberry: [EdibleFruit]
+  Berry: [EdibleFruit]
+  Grape: [EdibleFruit]
+  Peach: [EdibleFruit]
+  Pear: [EdibleFruit]
+  Kiwi-Fruit: {parents: [EdibleFruit], label: "kiwi fruit"}
+  Melon: [EdibleFruit]
+  Vegetable-Food: {parents: [Food], label: "vegetable"}
+  Potato: [Vegetable-Food]
+  Tomato: [Vegetable-Food]
+  Onion: [Vegetable-Food]
+  Garlic: [Vegetable-Food]
+  Carrot: [Vegetable-Food]
+  Cucumber: [Vegetable-Food]
+  Lettuce: [Vegetable-Food]
+  Pepper-Vegetable: {parents: [Vegetable-Food], label: "bell pepper"}
+  Mushroom-Food: {parents: [Vegetable-Food], label: "mushroom"}
+  Herb-Food: {parents: [Spice], label: "herb"}
+  Pepper-Ground: {parents: [Pepper-TheSpice], label: "ground pepper"}
+  Cinnamon: [Spice]
+  BrownSugar: [Sugar]
+  PowderedSugar: [Sugar]
+  Honey: [Food]
+  Syrup: [Food, LiquidTangibleThing]
+  MapleSyrup: [Syrup]
+  Jam: {parents: [Food, Perishable], label: "jam, preserve"}
+  Jelly: [Jam]
+  PeanutButter: [Food]
+  CheeseSpread: [Cheese]
+  Margarine: [Food]
+  OliveOil: [VegetableOil]
+  CookingOil: [VegetableOil]
+  Vinegar: [FoodIngredientOnly, LiquidTangibleThing]
+  Sauce: [Food, LiquidTangibleThing]
+  Ketchup: [Sauce]
+  Mustard: [Sauce]
+  Mayonnaise: [Sauce]
+  Gravy: [Sauce]
+  Dressing-Salad: {parents: [Sauce], label: "salad dressing"}
+  Flour: {parents: [FoodIngredientOnly, Granular], label: "flour"}
+  BakingPowder: [FoodIngredientOnly]
+  Yeast: [FoodIngredientOnly]
+  Batter: [Dough]
+  Oatmeal: [CerealFood]
+  Muesli: [BreakfastCereal]
+  Toast: [Bread, Toasted]
+  Bread-Slice: {parents: [Bread], label: "slice of bread"}
+  Bagel: [Bread]
+  BreadRoll: [Bread]
+  Croissant: [Bread]
+  Muffin: [Baked]
+  Waffle: [Baked]
+  Pie: [Baked]
+  Cracker: [SnackFood]
+  Chocolate: [Candy]
+  Cereal-Bar: {parents: [SnackFood], label: "cereal bar"}
+  Egg-Foodstuff: {parents: [Food], label: "egg (food)"}
+  FriedEgg: [Egg-Foodstuff, Cooked]
+  Omelette: [Egg-Foodstuff, Cooked]
+  Ham: [Meat]
+  Bacon: [Meat]
+  Chicken-Meat: {parents: [Meat], label: "chicken"}
+  Beef: [Meat]
+  Steak: [Meat]
+  Noodle-Soup: {parents: [Soup], label: "noodle soup"}
+  Broth: [Soup]
+  Stew: [Food]
+  Beans-Food: {parents: [MeatOrLegumeFood], label: "beans"}
+  Nut-Food: {parents: [Food], label: "nut"}
+  Popcorn: [SnackFood]
+  IceCube: [Frozen, SolidTangibleThing]
+  Ice: [Frozen, SolidTangibleThing]
+  TeaBag: {parents: [FoodIngredientOnly], label: "tea bag"}
+  TeaLeaves: {parents: [FoodIngredientOnly], label: "tea leaves"}
+  CoffeeBeans: {parents: [FoodIngredientOnly], label: "coffee, ground or beans"}
+  HotChocolate: [Drink]
+  Lemonade: [SoftDrink]
+  Smoothie: [Drink]
+  OrangeJuice: [Juice]
+  Food-Leftovers: {parents: [Food], label: "leftovers"}
+  Sweetener: [FoodIngredientOnly]
+  Seasoning: [FoodIngredientOnly]
+  Cream-Whipping: {parents: [Cream-Dairy], label: "cream"}
+  Vapor: {parents: [GaseousTangibleThing], label: "steam, vapor"}
+  Content: {parents: [SpatialThing-Localized], label: "contents of a container"}
+  Garbage: [SolidTangibleThing]
+  Crumbs: [Dirtiness]
+
+  # --- regions and parts of objects ------------------------------------------------------------
+  CenterOfObject: {parents: [SurfaceRegion-Tangible], label: "center, middle"}
+  CornerOnObject: {parents: [SurfaceRegion-Tangible], label: "corner"}
+  EdgeOfObject: {parents: [SurfaceRegion-Tangible], label: "edge, rim"}
+  Hole: [Cavity]
+  Line-Mark: {parents: [VisibleThing], label: "marked line"}
+  Portion: {parents: [PhysicalPartOfObject], label: "portion, part of a whole"}
+  HalfPortion: {parents: [Portion], label: "half"}
+  QuarterPortion: {parents: [Portion], label: "quarter"}
+  PieceOfFood: {parents: [Portion], label: "piece, chunk"}
+  Surface-Household: {parents: [FlatPhysicalSurface], label: "surface"}
+  Floor-Room: {parents: [FlatPhysicalSurface], label: "floor"}
+  Place-Setting: {parents: [SpaceRegion-Empirical], label: "place setting"}
+  Seat-Place: {parents: [Place-NonAgent], label: "seat, place at a table"}
+  Location-Household: {parents: [Place-NonAgent], label: "place, spot"}
+  DiningArea: [SpaceInAHOC]
+  Pantry: [StorageRoom]
+
+  # --- quantities, settings, states ------------------------------------------------------------
+  Amount-Quantity: {parents: [Quantity], label: "amount"}
+  Size: {parents: [SpatialQuantity], label: "size"}
+  Temperature: {parents: [MeasurableQuantity], label: "temperature"}
+  BoilingPoint: {parents: [Temperature], label: "boil, boiling point"}
+  HeatLevel: {parents: [DeviceState], label: "heat level, device setting"}
+  HeatSetting-High: {parents: [HeatLevel], label: "high heat"}
+  HeatSetting-Medium: {parents: [HeatLevel], label: "medium heat"}
+  HeatSetting-Low: {parents: [HeatLevel], label: "low heat"}
+  Heat: {parents: [HeatSource], label: "heat (of a stove)"}
+  Flame: [HeatSource]
+  Direction: {parents: [SpatialThing], label: "direction"}
+  Taste-Preference: {parents: [Quantity], label: "taste, liking"}
+
+  # --- actions (Cyc names where Cyc has them) --------------------------------------------------
+  UsingAnObject: [ActionOnObject]
+  SelectingSomething: [PurposefulAction]
+  Shaking: [ActionOnObject]
+  FollowingInstructions: [PurposefulAction]
+  Draining: [RemovingMaterialFromAContainer]
+  Tasting: [Perceiving-Voluntary]
+  Steeping: [PreparingFoodOrDrink]
+  PluggingInAPowerCord: [ActionOnObject]
+  UnpluggingAPowerCord: [ActionOnObject]
+  LeavingAsIs: [PurposefulAction]
+  CoveringSomething: [ActionOnObject]
+  UncoveringSomething: [RemovingSomething]
+  CausingToBeInACertainCondition: [PurposefulAction]
+  MaintainingCondition: [PurposefulAction]
+  ArrangingObjects: {parents: [PurposefulAction], label: "arranging objects, setting a table"}
+  SettingATable: [ArrangingObjects]
+  ClearingATable: [RemovingSomething]
+  Garnishment: [AddingSth]
+  SprinklingSomething: [AddingSth]
+  Seasoning-Food: {parents: [AddingSth], label: "seasoning food"}
+  Measuring: [PurposefulAction]
+  Peeling: [RemovingSomething, PreparingFoodOrDrink]
+  Grating: [CuttingSomething, PreparingFoodOrDrink]
+  Mashing: [PreparingFoodOrDrink]
+  Whisking: [Stirring-Beating]
+  Kneading: [PreparingFoodOrDrink]
+  RollingDough: [PreparingFoodOrDrink]
+  SqueezingSomething: [ActionOnObject]
+  Pressing: [ActionOnObject]
+  PressingAButton: [Pressing, ControllingAPhysicalDevice]
+  FryingFood: [CookingFood]
+  SimmeringFood: [BoilingFood]
+  ToastingFood: [CookingFood]
+  GrillingFood: [CookingFood]
+  RoastingFood: [CookingFood]
+  SteamingFood: [CookingFood]
+  MeltingFood: [HeatingFood]
+  CoolingFood: [CoolingProcess, PreparingFoodOrDrink]
+  FreezingFood: [Freezing, PreparingFoodOrDrink]
+  Thawing: [Melting]
+  Soaking: [PreparingFoodOrDrink]
+  Rinsing: [Cleaning]
+  Washing: [Cleaning]
+  Scrubbing: [Cleaning]
+  Wiping: [Cleaning]
+  Drying: [RemovingSomething]
+  EmptyingAContainer: [RemovingMaterialFromAContainer]
+  ThrowingSomethingAway: [RemovingSomething]
+  Storing: [PuttingSomethingSomewhere]
+  Folding: [ActionOnObject]
+  Wrapping: [CoveringSomething]
+  Unwrapping: [UncoveringSomething]
+  Hanging-Putting: {parents: [PuttingSomethingSomewhere], label: "hanging something up"}
+  Dipping: [PuttingSomethingIntoSomething]
+  Scooping: [TakingSomething]
+  Greasing: [ApplyingStuffToSurface]
+  Dividing: [CuttingSomething]
+  Replacing: [PuttingSomethingSomewhere]
+  Moving: [TransportationEvent]
+  HandingOver: {parents: [TransportationEvent], label: "handing something to someone"}
+  Preheating: [HeatingProcess]
+  Reheating: [HeatingFood]
+  CheckingTemperature: [CheckingWhetherConditionObtains]
+  Finding: [LookingForSomething]
+  Attempting: [PurposefulAction]
+  Remembering-Task: {parents: [Remembering], label: "remembering, keeping in mind"}
+  Observing: [VisualPerception]
+  Repeating: [PurposefulAction]
+  Continuing: [PurposefulAction]
+  Stopping: [PurposefulAction]
+  Sitting: [VoluntaryBodyMovement]
+  Standing: [VoluntaryBodyMovement]
+  Preparing: [PreparingFoodOrDrink]
+  Making: [PreparingFoodOrDrink]
+
+extra_parents:
+  HeatingDevice: [HeatSource]
+  Kettle: [HotBeveragePot]
+  CowsMilk-Product: [Milk]
+  Cup: [Tableware]
+  DinnerPlate: [Tableware]
+  Saucer: [Tableware]
+  Bowl-Eating: [Tableware]
+  DrinkingGlass: [Tableware]
+  SilverwarePiece: [Tableware]
+
+household_roots:
+  HouseholdObject: [FurniturePiece, FoodOrDrinkOrIngredient, Container, PhysicalDevice,
+                    PersonalProduct, StationeryProduct, TextileArtifact, CommunicationDevice,
+                    HolderGripper, Tablet-Pellet, Garbage, Content, Vapor, IceCube, Ice,
+                    Water, GaseousTangibleThing, LiquidTangibleThing, Granular]
+  HouseholdRegion: [SurfaceRegion-Tangible, Cavity, Line-Mark, Portion, PhysicalPartOfObject,
+                    RoomInAConstruction, Place-Setting, Seat-Place, Location-Household,
+                    DiningArea, Surface-Household, Direction]
+  HouseholdQuantity: [Amount-Quantity, Size, Temperature, HeatLevel, Heat, Flame, Dirtiness,
+                      Taste-Preference, DeviceState, ContainerState]
+  HouseholdAction: [PurposefulAction, IntrinsicStateChangeEvent, TemperatureChangingProcess,
+                    PhysicalTransformationEvent]
+
+# roles: how the formal instruction fills each role.  slots: object (direct objects),
+# goal (a spatial post-condition, purposeOf-Generic), source (fromLocation), instrument
+# (deviceUsed, "with ..."), amount, duration, condition ("until ...").  range: the slot's value
+# must be an instance of one of these classes (unset: anything counts).
+roles:
+  objectActedOn: {ns: knowrob, slots: [object], label: "the object acted on"}
+  purposeOf-Generic: {slots: [goal], label: "the goal: a spatial relation that shall hold afterwards"}
+  fromLocation: {ns: knowrob, slots: [source], label: "where the object comes from"}
+  toLocation: {ns: knowrob, slots: [goal], label: "where the object goes"}
+  deviceUsed: {ns: knowrob, slots: [instrument], label: "the tool or device used"}
+  perceivedThings: {ns: knowrob, slots: [object, goal], label: "what is looked at"}
+  duration: {slots: [duration, condition], label: "how long (or until when)"}
+  amountOfSubstance: {slots: [amount], label: "how much"}
+  containerFilled: {slots: [object, goal], range: [Container, FoodVessel, PhysicalDevice],
+                    label: "the container being filled"}
+  substanceFilledIn: {slots: [object, instrument, amount],
+                      range: [FoodOrDrinkOrIngredient, FluidTangibleThing, Water],
+                      label: "what the container is filled with"}
+  deviceSetting: {slots: [goal], label: "the setting a device is turned to"}
+
+# actions: required and optional roles.  A class without its own entry takes the entry of its
+# nearest superclass that has one (so PuttingIntoARefrigerator behaves like
+# PuttingSomethingSomewhere).
+actions:
+  PurposefulAction: {required: [], optional: [objectActedOn, deviceUsed, duration]}
+  ActionOnObject: {required: [objectActedOn], optional: [deviceUsed, duration]}
+  PuttingSomethingSomewhere: {required: [objectActedOn, purposeOf-Generic], optional: [fromLocation, deviceUsed]}
+  TakingSomething: {required: [objectActedOn], optional: [fromLocation, purposeOf-Generic]}
+  PickingUpAnObject: {required: [objectActedOn], optional: [fromLocation, deviceUsed]}
+  LiftingAnObject: {required: [objectActedOn], optional: [fromLocation]}
+  PuttingDownAnObject: {required: [objectActedOn], optional: [purposeOf-Generic]}
+  TransportationEvent: {required: [objectActedOn, purposeOf-Generic], optional: [fromLocation]}
+  PushingAnObject: {required: [objectActedOn], optional: [purposeOf-Generic]}
+  PullingAnObject: {required: [objectActedOn], optional: [fromLocation, purposeOf-Generic]}
+  ServingFoodOrDrink: {required: [objectActedOn], optional: [purposeOf-Generic, toLocation, deviceUsed]}
+  RemovingSomething: {required: [objectActedOn], optional: [fromLocation, purposeOf-Generic, deviceUsed]}
+  FluidFlow-Translation: {required: [objectActedOn], optional: [purposeOf-Generic, fromLocation, amountOfSubstance]}
+  PouringSomethingInto: {required: [objectActedOn, purposeOf-Generic], optional: [fromLocation, amountOfSubstance]}
+  PouringSomethingOnto: {required: [objectActedOn, purposeOf-Generic], optional: [fromLocation, amountOfSubstance]}
+  FillingProcess: {required: [containerFilled, substanceFilledIn], optional: [fromLocation, amountOfSubstance]}
+  Incorporation-Physical: {required: [objectActedOn], optional: [purposeOf-Generic, amountOfSubstance, deviceUsed]}
+  Mixing: {required: [objectActedOn], optional: [deviceUsed, purposeOf-Generic, duration]}
+  Stirring: {required: [objectActedOn], optional: [deviceUsed, duration]}
+  Shaking: {required: [objectActedOn], optional: [duration, purposeOf-Generic]}
+  Waiting: {required: [duration], optional: []}
+  ControllingAPhysicalDevice: {required: [objectActedOn], optional: [deviceSetting]}
+  TurningOnPoweredDevice: {required: [objectActedOn], optional: [deviceSetting]}
+  TurningOffPoweredDevice: {required: [objectActedOn], optional: []}
+  OpeningSomething: {required: [objectActedOn], optional: [deviceUsed]}
+  ClosingSomething: {required: [objectActedOn], optional: [deviceUsed]}
+  CoveringSomething: {required: [objectActedOn], optional: [deviceUsed]}
+  CuttingSomething: {required: [objectActedOn], optional: [deviceUsed, purposeOf-Generic]}
+  PreparingFoodOrDrink: {required: [objectActedOn], optional: [deviceUsed, duration, purposeOf-Generic]}
+  CookingFood: {required: [objectActedOn], optional: [duration, deviceUsed, purposeOf-Generic]}
+  HeatingProcess: {required: [objectActedOn], optional: [duration, deviceUsed, purposeOf-Generic]}
+  Boiling: {required: [objectActedOn], optional: [duration, purposeOf-Generic]}
+  Steeping: {required: [objectActedOn], optional: [duration, purposeOf-Generic]}
+  SpreadingOntoSurface: {required: [objectActedOn], optional: [deviceUsed, purposeOf-Generic]}
+  Cleaning: {required: [objectActedOn], optional: [deviceUsed]}
+  WashingDishes: {required: [objectActedOn], optional: [deviceUsed]}
+  SelectingSomething: {required: [objectActedOn], optional: []}
+  UsingAnObject: {required: [objectActedOn], optional: [purposeOf-Generic]}
+  FollowingInstructions: {required: [objectActedOn], optional: []}
+  CheckingWhetherConditionObtains: {required: [], optional: [objectActedOn, perceivedThings]}
+  Perceiving: {required: [perceivedThings], optional: [duration]}
+  VisualPerception: {required: [perceivedThings], optional: [duration]}
+  Tasting: {required: [objectActedOn], optional: []}
+  LeavingAsIs: {required: [], optional: [objectActedOn]}
+  CausingToBeInACertainCondition: {required: [objectActedOn, purposeOf-Generic], optional: []}
+  IntrinsicStateChangeEvent: {required: [objectActedOn], optional: [purposeOf-Generic]}
+  MaintainingCondition: {required: [objectActedOn], optional: [purposeOf-Generic, duration]}
+  ArrangingObjects: {required: [objectActedOn], optional: []}
+  Measuring: {required: [objectActedOn], optional: [deviceUsed, amountOfSubstance]}
+  Remembering: {required: [], optional: [objectActedOn]}
+  Attempting: {required: [], optional: [objectActedOn]}
+  Repeating: {required: [], optional: [objectActedOn]}
+  Continuing: {required: [], optional: [objectActedOn, duration]}
+  Stopping: {required: [], optional: [objectActedOn]}
+  VoluntaryBodyMovement: {required: [], optional: [purposeOf-Generic]}
+  Finding: {required: [objectActedOn], optional: [fromLocation]}
+  LookingForSomething: {required: [objectActedOn], optional: [fromLocation]}
+
+# spatial relations (object properties) cogito adds; the KnowRob ones are copied as they are.
+relations:
+  on-UnderspecifiedSurface: {parent: on-Physical, label: "on (a surface), Cyc's on-UnderspecifiedSurface"}
+  in-UnderspecifiedContainer: {parent: in-ContGeneric, label: "in (a container), Cyc's in-UnderspecifiedContainer"}
+  nextTo: {parent: near, label: "next to: near and beside"}
+  at-UnderspecifiedLocation: {parent: spatiallyRelated, label: "at"}
+  to-UnderspecifiedLocation: {parent: spatiallyRelated, label: "to, towards"}
+  around-Generally: {parent: near, label: "around"}
+  between-Generally: {parent: spatiallyRelated, label: "between"}
+  across-Generally: {parent: aboveOf, label: "across, over the width of"}
+  upTo-Level: {parent: spatiallyRelated, label: "up to (a fill level)"}
+  covers-Generic: {parent: on-Physical, label: "covering"}
+
+# prepositions (as in the gold format, multiword with '_'):
+#   relation: the ontology relation or role; kind: goal (a spatial post-condition), source
+#   (fromLocation), instrument (deviceUsed), destination, level, time (no spatial relation).
+prepositions:
+  "on": {relation: on-UnderspecifiedSurface, kind: goal}
+  onto: {relation: on-UnderspecifiedSurface, kind: goal}
+  on_top_of: {relation: on-UnderspecifiedSurface, kind: goal}
+  upon: {relation: on-UnderspecifiedSurface, kind: goal}
+  atop: {relation: on-UnderspecifiedSurface, kind: goal}
+  in: {relation: in-UnderspecifiedContainer, kind: goal}
+  into: {relation: in-UnderspecifiedContainer, kind: goal}
+  inside: {relation: in-UnderspecifiedContainer, kind: goal}
+  inside_of: {relation: in-UnderspecifiedContainer, kind: goal}
+  within: {relation: in-UnderspecifiedContainer, kind: goal}
+  in_front_of: {relation: inFrontOf-Generally, kind: goal}
+  before: {relation: inFrontOf-Generally, kind: goal}
+  behind: {relation: behind-Generally, kind: goal}
+  in_back_of: {relation: behind-Generally, kind: goal}
+  to_the_left_of: {relation: toTheLeftOf, kind: goal}
+  left_of: {relation: toTheLeftOf, kind: goal}
+  on_the_left_of: {relation: toTheLeftOf, kind: goal}
+  on_the_left_side_of: {relation: toTheLeftOf, kind: goal}
+  to_the_left_side_of: {relation: toTheLeftOf, kind: goal}
+  to_the_right_of: {relation: toTheRightOf, kind: goal}
+  right_of: {relation: toTheRightOf, kind: goal}
+  on_the_right_of: {relation: toTheRightOf, kind: goal}
+  on_the_right_side_of: {relation: toTheRightOf, kind: goal}
+  to_the_right_side_of: {relation: toTheRightOf, kind: goal}
+  to_the_side_of: {relation: toTheSideOf, kind: goal}
+  on_the_side_of: {relation: toTheSideOf, kind: goal}
+  beside: {relation: nextTo, kind: goal}
+  next_to: {relation: nextTo, kind: goal}
+  alongside: {relation: nextTo, kind: goal}
+  by: {relation: near, kind: goal}
+  near: {relation: near, kind: goal}
+  close_to: {relation: near, kind: goal}
+  near_to: {relation: near, kind: goal}
+  around: {relation: around-Generally, kind: goal}
+  in_the_center_of: {relation: inCenterOf, kind: goal}
+  in_the_centre_of: {relation: inCenterOf, kind: goal}
+  in_the_middle_of: {relation: inCenterOf, kind: goal}
+  at_the_center_of: {relation: inCenterOf, kind: goal}
+  above: {relation: aboveOf, kind: goal}
+  over: {relation: aboveOf, kind: goal}
+  under: {relation: belowOf, kind: goal}
+  below: {relation: belowOf, kind: goal}
+  beneath: {relation: belowOf, kind: goal}
+  underneath: {relation: belowOf, kind: goal}
+  between: {relation: between-Generally, kind: goal}
+  across: {relation: across-Generally, kind: goal}
+  at: {relation: at-UnderspecifiedLocation, kind: goal}
+  to: {relation: to-UnderspecifiedLocation, kind: destination}
+  toward: {relation: to-UnderspecifiedLocation, kind: destination}
+  towards: {relation: to-UnderspecifiedLocation, kind: destination}
+  up_to: {relation: upTo-Level, kind: level}
+  from: {relation: fromLocation, kind: source}
+  out_of: {relation: fromLocation, kind: source}
+  "off": {relation: fromLocation, kind: source}
+  off_of: {relation: fromLocation, kind: source}
+  away_from: {relation: fromLocation, kind: source}
+  with: {relation: deviceUsed, kind: instrument}
+  using: {relation: deviceUsed, kind: instrument}
+  for: {relation: null, kind: time}
+  during: {relation: null, kind: time}
+  until: {relation: null, kind: time}
+  of: {relation: null, kind: part}
+
+# refinements: an action concept read from the verb becomes a more specific one when its object
+# or goal landmark is an instance of one of the listed classes ("put the dishes into the
+# dishwasher" is LoadingADishwasher).  The first matching rule wins.
+refinements:
+  - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher]}
+  - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, object_is_a: [Dishwasher]}
+  - {from: [PuttingSomethingSomewhere], to: PuttingIntoARefrigerator, goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer]}
+  - {from: [TurningOnPoweredDevice], to: TurningOnHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
+  - {from: [TurningOffPoweredDevice], to: TurningOffHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
+  - {from: [TurningOnPoweredDevice], to: TurningOnWater, object_is_a: [Tap-FlowControlDevice, Water]}
+  - {from: [TurningOffPoweredDevice], to: TurningOffWater, object_is_a: [Tap-FlowControlDevice, Water]}
+  - {from: [ControllingAPhysicalDevice], to: TurningOnHeatingDevice, object_is_a: [HeatSource], goal_is_a: [HeatLevel]}
+  - {from: [IntrinsicStateChangeEvent, CausingToBeInACertainCondition, HeatingProcess], to: Boiling, goal_is_a: [BoilingPoint]}
+  - {from: [MaintainingCondition, LeavingAsIs], to: Steeping, goal_is_a: [LiquidTangibleThing, Water], object_is_a: [TeaBag, TeaLeaves, FoodOrDrinkOrIngredient]}
+  - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice, Egg-Chickens, Egg-Foodstuff]}
+  - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container]}
+  - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion]}
+  - {from: [Drying], to: DryingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
+  - {from: [Cleaning, Washing], to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
+
+# physical: real-world extent (x = length, y = width, z = height, metres; a cylinder's x and y are
+# its diameter), mass in kg and the collision shape the projection builds.  Classes without an
+# entry take the entry of their nearest superclass that has one.
+physical:
+  # tableware
+  DinnerPlate: [0.27, 0.27, 0.025, 0.55, cylinder]
+  SoupPlate: [0.24, 0.24, 0.04, 0.5, cylinder]
+  DessertPlate: [0.20, 0.20, 0.02, 0.35, cylinder]
+  Saucer: [0.15, 0.15, 0.02, 0.15, cylinder]
+  Platter: [0.35, 0.25, 0.03, 0.9, box]
+  Bowl-Generic: [0.16, 0.16, 0.07, 0.35, cylinder]
+  Bowl-Eating: [0.16, 0.16, 0.07, 0.35, cylinder]
+  SoupBowl: [0.18, 0.18, 0.07, 0.4, cylinder]
+  Bowl-Serving: [0.22, 0.22, 0.09, 0.6, cylinder]
+  SaladBowl: [0.26, 0.26, 0.11, 0.8, cylinder]
+  SugarBowl: [0.10, 0.10, 0.08, 0.3, cylinder]
+  Bowl-Mixing: [0.26, 0.26, 0.12, 0.8, cylinder]
+  Cup: [0.08, 0.08, 0.10, 0.25, cylinder]
+  Teacup: [0.09, 0.09, 0.07, 0.2, cylinder]
+  DrinkingMug: [0.085, 0.085, 0.10, 0.35, cylinder]
+  DrinkingGlass: [0.07, 0.07, 0.12, 0.2, cylinder]
+  WineGlass: [0.08, 0.08, 0.20, 0.18, cylinder]
+  DrinkingBottle: [0.07, 0.07, 0.25, 0.6, cylinder]
+  DrinkingCan: [0.066, 0.066, 0.122, 0.37, cylinder]
+  Thermos: [0.08, 0.08, 0.28, 0.5, cylinder]
+  EatingVessel: [0.22, 0.22, 0.03, 0.45, cylinder]
+  Pitcher: [0.12, 0.12, 0.22, 0.6, cylinder]
+  Jug: [0.12, 0.10, 0.15, 0.4, cylinder]
+  HotBeveragePot: [0.20, 0.15, 0.18, 0.8, cylinder]
+  Teapot: [0.20, 0.15, 0.15, 0.8, cylinder]
+  CoffeePot: [0.15, 0.12, 0.22, 0.7, cylinder]
+  # cutlery
+  SilverwarePiece: [0.19, 0.025, 0.015, 0.045, box]
+  Fork-SilverwarePiece: [0.19, 0.025, 0.015, 0.045, box]
+  DinnerFork: [0.20, 0.025, 0.015, 0.05, box]
+  Knife: [0.25, 0.03, 0.02, 0.09, box]
+  TableKnife: [0.22, 0.02, 0.01, 0.06, box]
+  CarvingKnife: [0.33, 0.04, 0.02, 0.15, box]
+  Spoon: [0.18, 0.04, 0.02, 0.04, box]
+  Spoon-SilverwarePiece: [0.18, 0.04, 0.02, 0.04, box]
+  SoupSpoon: [0.19, 0.045, 0.02, 0.05, box]
+  Teaspoon: [0.14, 0.03, 0.015, 0.02, box]
+  WoodenSpoon: [0.30, 0.06, 0.02, 0.05, box]
+  ServingSpoon: [0.25, 0.06, 0.03, 0.08, box]
+  MeasuringSpoon: [0.15, 0.04, 0.02, 0.02, box]
+  ChopStick: [0.23, 0.008, 0.008, 0.01, box]
+  # table coverings
+  PlaceMat: [0.45, 0.30, 0.004, 0.1, box]
+  Napkin: [0.20, 0.20, 0.01, 0.02, box]
+  PaperTowel: [0.25, 0.25, 0.002, 0.005, box]
+  TableCloth: [0.35, 0.25, 0.03, 0.6, box]
+  Tray: [0.45, 0.32, 0.03, 0.8, box]
+  IceCubeTray: [0.28, 0.11, 0.04, 0.15, box]
+  # furniture
+  Table-PieceOfFurniture: [1.2, 0.8, 0.75, 30.0, box]
+  KitchenTable: [1.2, 0.8, 0.75, 30.0, box]
+  EatingTable: [1.4, 0.9, 0.75, 35.0, box]
+  DiningRoomTable: [1.8, 0.9, 0.75, 45.0, box]
+  CoffeeTable-PieceOfFurniture: [1.0, 0.5, 0.45, 15.0, box]
+  Desk-PieceOfFurniture: [1.4, 0.7, 0.75, 35.0, box]
+  SideTable: [0.5, 0.5, 0.6, 8.0, box]
+  BedsideTable: [0.45, 0.4, 0.55, 10.0, box]
+  Chair-PieceOfFurniture: [0.45, 0.45, 0.90, 5.0, box]
+  ArmChair: [0.8, 0.8, 0.95, 25.0, box]
+  Highchair: [0.55, 0.6, 1.0, 7.0, box]
+  Stool-Seat: [0.35, 0.35, 0.65, 3.0, cylinder]
+  Bench-Seat: [1.4, 0.35, 0.45, 15.0, box]
+  Sofa-PieceOfFurniture: [2.0, 0.9, 0.85, 50.0, box]
+  Bed-PieceOfFurniture: [2.0, 1.6, 0.5, 60.0, box]
+  CounterTop: [2.0, 0.6, 0.9, 80.0, box]
+  Cupboard: [0.8, 0.35, 0.7, 20.0, box]
+  Cabinet-PieceOfFurniture: [0.8, 0.6, 0.9, 35.0, box]
+  Sideboard: [1.6, 0.45, 0.85, 50.0, box]
+  Dresser-PieceOfFurniture: [1.0, 0.5, 0.9, 50.0, box]
+  Drawer: [0.5, 0.45, 0.15, 3.0, box]
+  Shelf: [0.8, 0.3, 0.02, 3.0, box]
+  # appliances
+  Refrigerator: [0.6, 0.65, 1.8, 70.0, box]
+  Refrigerator-Freezer: [0.7, 0.7, 1.85, 80.0, box]
+  Freezer: [0.6, 0.65, 0.85, 40.0, box]
+  Dishwasher: [0.6, 0.6, 0.85, 45.0, box]
+  RackOfDishwasher: [0.5, 0.5, 0.2, 2.5, box]
+  DishRack: [0.45, 0.32, 0.14, 1.0, box]
+  Oven: [0.6, 0.6, 0.6, 35.0, box]
+  RegularOven: [0.6, 0.6, 0.6, 35.0, box]
+  MicrowaveOven: [0.5, 0.4, 0.3, 15.0, box]
+  ToasterOven: [0.45, 0.35, 0.25, 6.0, box]
+  CookingRange: [0.6, 0.6, 0.9, 50.0, box]
+  StoveTop: [0.6, 0.52, 0.05, 10.0, box]
+  Burner: [0.2, 0.2, 0.02, 0.8, cylinder]
+  Sink: [0.5, 0.45, 0.2, 8.0, box]
+  Tap-FlowControlDevice: [0.05, 0.2, 0.3, 1.2, box]
+  ElectricalToaster: [0.28, 0.18, 0.19, 1.5, box]
+  CoffeeMaker: [0.25, 0.2, 0.35, 2.5, box]
+  ElectricMixer: [0.2, 0.1, 0.15, 1.0, box]
+  Blender: [0.18, 0.18, 0.40, 3.0, cylinder]
+  FoodProcessor: [0.25, 0.2, 0.4, 4.0, box]
+  PancakeMaker: [0.35, 0.3, 0.1, 2.0, box]
+  ElectricKettle: [0.2, 0.16, 0.24, 1.1, cylinder]
+  Grill-Cooking: [0.5, 0.4, 0.2, 6.0, box]
+  Clock: [0.3, 0.3, 0.05, 0.6, cylinder]
+  Timer-Device: [0.07, 0.07, 0.05, 0.08, cylinder]
+  TelevisionSet: [1.1, 0.2, 0.65, 15.0, box]
+  ClothesWasher: [0.6, 0.6, 0.85, 70.0, box]
+  ClothesDryer: [0.6, 0.6, 0.85, 40.0, box]
+  VacuumCleaner: [0.35, 0.3, 1.1, 6.0, box]
+  # cookware
+  CookingVessel: [0.26, 0.26, 0.06, 1.0, cylinder]
+  StoveTopCookingPot: [0.24, 0.24, 0.16, 1.5, cylinder]
+  SaucePan: [0.18, 0.18, 0.10, 0.9, cylinder]
+  Kettle: [0.2, 0.2, 0.22, 1.0, cylinder]
+  OmelettePan: [0.22, 0.22, 0.045, 0.9, cylinder]
+  Skillet: [0.28, 0.28, 0.05, 1.2, cylinder]
+  Wok: [0.32, 0.32, 0.09, 1.4, cylinder]
+  Griddle: [0.45, 0.25, 0.02, 2.0, box]
+  CakePan: [0.23, 0.23, 0.05, 0.5, cylinder]
+  BakingSheet: [0.43, 0.30, 0.02, 0.6, box]
+  Casserole: [0.30, 0.20, 0.08, 1.8, box]
+  MeasuringCup: [0.10, 0.10, 0.11, 0.2, cylinder]
+  Colander: [0.25, 0.25, 0.12, 0.5, cylinder]
+  StrainerForCooking: [0.20, 0.20, 0.08, 0.3, cylinder]
+  Sieve: [0.16, 0.16, 0.06, 0.15, cylinder]
+  Funnel: [0.12, 0.12, 0.12, 0.06, cylinder]
+  ContainerLid: [0.25, 0.25, 0.03, 0.4, cylinder]
+  Lid-Pot: [0.25, 0.25, 0.03, 0.4, cylinder]
+  # utensils and tools
+  Spatula: [0.30, 0.08, 0.02, 0.06, box]
+  Tongs: [0.25, 0.04, 0.03, 0.1, box]
+  WireWhisk: [0.28, 0.06, 0.06, 0.08, box]
+  Ladle: [0.30, 0.09, 0.08, 0.12, box]
+  Peeler: [0.17, 0.05, 0.015, 0.04, box]
+  Grater: [0.24, 0.10, 0.08, 0.2, box]
+  RollingPin: [0.45, 0.06, 0.06, 0.5, cylinder]
+  CuttingBoard: [0.40, 0.25, 0.02, 1.0, box]
+  CanOpener: [0.20, 0.05, 0.03, 0.15, box]
+  BottleOpener: [0.12, 0.04, 0.01, 0.04, box]
+  Corkscrew: [0.12, 0.08, 0.02, 0.08, box]
+  Scissors: [0.20, 0.08, 0.01, 0.08, box]
+  OvenMitt: [0.30, 0.17, 0.03, 0.1, box]
+  Apron: [0.35, 0.25, 0.02, 0.25, box]
+  ClothTowel: [0.25, 0.20, 0.02, 0.08, box]
+  DishTowel: [0.25, 0.20, 0.02, 0.08, box]
+  Sponge-CleaningImplement: [0.11, 0.07, 0.03, 0.01, box]
+  Dishcloth: [0.15, 0.15, 0.01, 0.03, box]
+  Brush-Cleaning: [0.22, 0.06, 0.05, 0.08, box]
+  Broom: [0.30, 0.05, 1.3, 0.6, box]
+  Mop: [0.35, 0.10, 1.3, 0.8, box]
+  TrashContainer: [0.35, 0.35, 0.6, 3.0, cylinder]
+  WasteBasket: [0.28, 0.28, 0.35, 1.0, cylinder]
+  DishwashingSoap: [0.07, 0.05, 0.20, 0.5, box]
+  Detergent: [0.10, 0.07, 0.25, 1.0, box]
+  DetergentTab: [0.04, 0.03, 0.015, 0.02, box]
+  Candle: [0.03, 0.03, 0.20, 0.08, cylinder]
+  Vase: [0.12, 0.12, 0.25, 0.7, cylinder]
+  # packaging
+  Box-Container: [0.30, 0.20, 0.20, 0.4, box]
+  CardboardBox: [0.30, 0.20, 0.20, 0.3, box]
+  CardboardBox-Eggs: [0.30, 0.10, 0.07, 0.1, box]
+  WaxedCardboardCarton: [0.07, 0.07, 0.25, 1.05, box]
+  Carton: [0.07, 0.07, 0.25, 1.05, box]
+  Bag: [0.30, 0.20, 0.35, 0.05, box]
+  PlasticBag: [0.30, 0.20, 0.35, 0.01, box]
+  Jar: [0.08, 0.08, 0.12, 0.4, cylinder]
+  Bottle: [0.08, 0.08, 0.28, 0.5, cylinder]
+  Can-Container: [0.075, 0.075, 0.11, 0.45, cylinder]
+  Packet: [0.12, 0.08, 0.02, 0.08, box]
+  LunchBox: [0.20, 0.15, 0.07, 0.3, box]
+  Basket: [0.40, 0.30, 0.25, 0.8, box]
+  Bucket: [0.30, 0.30, 0.30, 0.8, cylinder]
+  # foods and drinks in the form a robot handles them
+  Bread: [0.25, 0.11, 0.11, 0.5, box]
+  Bread-Slice: [0.11, 0.10, 0.012, 0.03, box]
+  Toast: [0.11, 0.10, 0.012, 0.03, box]
+  Bagel: [0.10, 0.10, 0.03, 0.1, cylinder]
+  BreadRoll: [0.10, 0.08, 0.06, 0.06, sphere]
+  Croissant: [0.14, 0.07, 0.05, 0.06, box]
+  Pancake: [0.15, 0.15, 0.01, 0.06, cylinder]
+  Waffle: [0.18, 0.18, 0.02, 0.08, box]
+  Muffin: [0.07, 0.07, 0.07, 0.1, cylinder]
+  Cake: [0.24, 0.24, 0.08, 1.0, cylinder]
+  Pie: [0.24, 0.24, 0.05, 0.9, cylinder]
+  Cookie: [0.06, 0.06, 0.01, 0.015, cylinder]
+  Pizza: [0.30, 0.30, 0.02, 0.6, cylinder]
+  Sandwich: [0.12, 0.10, 0.05, 0.2, box]
+  Egg-Chickens: [0.045, 0.045, 0.06, 0.06, sphere]
+  Egg-Foodstuff: [0.045, 0.045, 0.06, 0.06, sphere]
+  Butter: [0.12, 0.065, 0.035, 0.25, box]
+  Margarine: [0.12, 0.09, 0.06, 0.25, box]
+  Cheese: [0.10, 0.07, 0.05, 0.2, box]
+  Yogurt: [0.07, 0.07, 0.08, 0.15, cylinder]
+  Jam: [0.07, 0.07, 0.10, 0.35, cylinder]
+  Honey: [0.07, 0.07, 0.12, 0.5, cylinder]
+  PeanutButter: [0.08, 0.08, 0.11, 0.45, cylinder]
+  Milk: [0.07, 0.07, 0.25, 1.03, box]
+  Juice: [0.07, 0.07, 0.25, 1.05, box]
+  Water: [0.07, 0.07, 0.25, 1.0, cylinder]
+  SoftDrink: [0.066, 0.066, 0.122, 0.37, cylinder]
+  Beer: [0.066, 0.066, 0.24, 0.55, cylinder]
+  Wine: [0.075, 0.075, 0.30, 1.2, cylinder]
+  BreakfastCereal: [0.19, 0.07, 0.28, 0.5, box]
+  Pasta: [0.25, 0.08, 0.04, 0.5, box]
+  Rice: [0.18, 0.08, 0.05, 1.0, box]
+  PancakeMix: [0.09, 0.09, 0.25, 0.4, cylinder]
+  MixForBakedGoods: [0.15, 0.06, 0.22, 0.5, box]
+  WheatFlour: [0.16, 0.08, 0.22, 1.0, box]
+  Flour: [0.16, 0.08, 0.22, 1.0, box]
+  Sugar: [0.12, 0.08, 0.18, 1.0, box]
+  TableSalt: [0.04, 0.04, 0.09, 0.1, cylinder]
+  Pepper-TheSpice: [0.04, 0.04, 0.09, 0.08, cylinder]
+  Spice: [0.04, 0.04, 0.09, 0.05, cylinder]
+  VegetableOil: [0.07, 0.07, 0.28, 0.9, cylinder]
+  Vinegar: [0.06, 0.06, 0.25, 0.6, cylinder]
+  Sauce: [0.06, 0.06, 0.18, 0.4, cylinder]
+  Syrup: [0.07, 0.07, 0.20, 0.5, cylinder]
+  TeaBag: [0.06, 0.05, 0.005, 0.002, box]
+  CoffeeBeans: [0.10, 0.07, 0.18, 0.5, box]
+  EdibleFruit: [0.08, 0.08, 0.08, 0.18, sphere]
+  Banana: [0.19, 0.04, 0.04, 0.12, box]
+  Grape: [0.02, 0.02, 0.02, 0.005, sphere]
+  Strawberry: [0.03, 0.03, 0.04, 0.015, sphere]
+  Berry: [0.015, 0.015, 0.015, 0.003, sphere]
+  Melon: [0.18, 0.18, 0.20, 1.5, sphere]
+  Vegetable-Food: [0.08, 0.08, 0.08, 0.15, sphere]
+  Carrot: [0.18, 0.03, 0.03, 0.07, cylinder]
+  Cucumber: [0.22, 0.05, 0.05, 0.3, cylinder]
+  Lettuce: [0.18, 0.18, 0.15, 0.5, sphere]
+  Sausage: [0.13, 0.025, 0.025, 0.06, cylinder]
+  Meat: [0.15, 0.10, 0.03, 0.3, box]
+  Fish: [0.25, 0.08, 0.04, 0.4, box]
+  Candy: [0.05, 0.02, 0.01, 0.01, box]
+  CandyBar: [0.12, 0.03, 0.02, 0.05, box]
+  Cracker-FoodItem: [0.06, 0.06, 0.005, 0.005, box]
+  IceCream: [0.15, 0.10, 0.10, 0.5, box]

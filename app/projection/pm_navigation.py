@@ -1,0 +1,177 @@
+"""The navigation process module: plan on the belief map, follow the path in the world.
+
+Expected events: ``LocChange(robot)`` and ``LocChange(o)`` of every carried object.  Along the path
+the base and the carried objects are checked against the bodies near each sample with pybullet's
+``getClosestPoints`` (a numpy AABB pre-filter keeps the pairs few).  A new contact is a
+``Collision`` (unexpected: the module did not plan it); the base pushes what is light enough to be
+pushed (a chair, an object on the floor: ``LocChange``) and stops at what is not (``BlockedByObstacle``).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from app.projection import failures as F
+from app.projection.navmap import CLEARANCE, grid_for, plan_path
+from app.projection.robot import profile_position, profile_time
+from app.projection.sim import Sim
+
+STEP = 0.1            # m between collision samples when driving
+TURN_STEP = 0.25      # rad between samples when turning
+CONTACT = 0.005       # m: closer than this counts as touching
+BLOCK_DEPTH = 0.01    # m of penetration into an immovable body that stops the base
+CHECK_KINDS = ("wall", "furniture", "door", "drawer", "object")
+
+
+def wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def motion(start, waypoints, goal_yaw, d) -> list[tuple[float, float, float, float]]:
+    """Timed samples (t, x, y, yaw) of rotate-drive-...-rotate along the waypoints."""
+    x, y, yaw = start
+    t = 0.0
+    out = [(0.0, x, y, yaw)]
+    legs = []
+    for wx, wy in waypoints[1:]:
+        dist = math.hypot(wx - x, wy - y)
+        if dist < 1e-6:
+            continue
+        heading = math.atan2(wy - y, wx - x)
+        legs.append(("turn", wrap(heading - yaw)))
+        legs.append(("drive", dist, heading))
+        x, y, yaw = wx, wy, heading
+    legs.append(("turn", wrap(goal_yaw - yaw)))
+    x, y, yaw = start
+    for leg in legs:
+        if leg[0] == "turn":
+            ang = leg[1]
+            if abs(ang) < 1e-4:
+                continue
+            dur = profile_time(ang, d.rotation_speed, d.rotation_accel)
+            n = max(1, int(abs(ang) / TURN_STEP) + 1)
+            for k in range(1, n + 1):
+                tk = dur * k / n
+                out.append((t + tk, x, y, yaw + math.copysign(profile_position(tk, abs(ang), d.rotation_speed,
+                                                                                  d.rotation_accel), ang)))
+            yaw = wrap(yaw + ang)
+            t += dur
+        else:
+            _, dist, heading = leg
+            dur = profile_time(dist, d.forward_speed, d.acceleration)
+            n = max(1, int(dist / STEP) + 1)
+            for k in range(1, n + 1):
+                tk = dur * k / n
+                s = profile_position(tk, dist, d.forward_speed, d.acceleration)
+                out.append((t + tk, x + s * math.cos(heading), y + s * math.sin(heading), yaw))
+            x, y = x + dist * math.cos(heading), y + dist * math.sin(heading)
+            t += dur
+    return out
+
+
+def _candidates(sim: Sim, movers: list[str]) -> tuple[list[str], np.ndarray]:
+    names, boxes = [], []
+    skip = set(movers) | {sim.robot.name}
+    for body, info in sim.world.info.items():
+        if info.kind in CHECK_KINDS and info.name not in skip:
+            lo, hi = sim.world.client.getAABB(body)
+            names.append(info.name)
+            boxes.append((lo[0], lo[1], hi[0], hi[1]))
+    return names, np.array(boxes).reshape(-1, 4)
+
+
+def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: float) -> float:
+    """Drive to ``goal`` (x, y, yaw); returns the end time or raises a navigation failure."""
+    d = sim.robot.durations
+    carried = sim.held_objects()
+    sim.rec.expect(task, ["LocChange(robot)"] + [f"LocChange({o})" for o in carried])
+    grid = grid_for(sim.spec.bounds, sim.belief.obstacles(), sim.robot.half + CLEARANCE)
+    path = plan_path(grid, (sim.pose[0], sim.pose[1]), (goal[0], goal[1]))
+    if path is None:
+        raise F.NoPath(f"no path on the belief map from ({sim.pose[0]:.2f}, {sim.pose[1]:.2f}) "
+                       f"to ({goal[0]:.2f}, {goal[1]:.2f})")
+    samples = motion(sim.pose, path, goal[2], d)
+    t_start = t0 + d.goal_overhead
+    if len(samples) <= 1:
+        return t_start
+    movers = [sim.robot.name] + carried
+    names, boxes = _candidates(sim, movers)
+    reach = sim.robot.radius + max((math.hypot(*sim.carried[o][:2]) + 0.25 for o in carried), default=0.0)
+    pts = np.array([(s[1], s[2]) for s in samples])
+    near = ((boxes[None, :, 0] <= pts[:, None, 0] + reach) & (boxes[None, :, 2] >= pts[:, None, 0] - reach)
+            & (boxes[None, :, 1] <= pts[:, None, 1] + reach) & (boxes[None, :, 3] >= pts[:, None, 1] - reach))
+    for o in [sim.robot.name] + carried:
+        sim.rec.event("LocChange", (o,), t_start)
+    sim.rec.event("LocChange", ("robot",), t_start, "B")
+    for o in movers:
+        sim.rec.begin("Moving", (o if o != sim.robot.name else "robot",), t_start)
+    sim.rec.begin("Moving", ("robot",), t_start, "B")
+    prev = samples[0]
+    blocked: str | None = None
+    pushed: list[str] = []
+    t_end = t_start + samples[-1][0]
+    for k, (ts, x, y, yaw) in enumerate(samples[1:], start=1):
+        t = t_start + ts
+        idx = np.nonzero(near[k])[0]
+        touching_now: set[tuple[str, str]] = set()
+        if len(idx) or sim.contacts:
+            sim.move_robot((x, y, yaw))
+            for j in idx:
+                other = names[j]
+                for mover in movers:
+                    pts_ = sim.world.closest(mover, other, CONTACT)
+                    if not pts_:
+                        continue
+                    p = min(pts_, key=lambda q: q[8])
+                    a = "robot" if mover == sim.robot.name else mover
+                    touching_now.add((a, other))
+                    if (a, other) not in sim.contacts:
+                        sim.rec.event("Collision", (a, other), t)
+                        sim.rec.begin("Contact", (a, other), t)
+                        sim.contacts.add((a, other))
+                    if p[8] < 0 and mover == sim.robot.name:
+                        if sim.world.info[sim.world.ids[other]].movable:
+                            _push(sim, other, p, t, pushed)
+                        elif p[8] < -BLOCK_DEPTH:
+                            blocked = other
+            for pair in sorted(sim.contacts - touching_now):
+                sim.rec.event("CollisionEnd", pair, t)
+                sim.rec.end("Contact", pair, t)
+                sim.contacts.discard(pair)
+        if blocked:
+            sim.move_robot(prev[1:])
+            t_end = t
+            break
+        prev = (ts, x, y, yaw)
+        if k % 5 == 0:
+            sim.rec.trace.robot_path.append((t, x, y, yaw))
+    sim.move_robot(prev[1:])
+    sim.trace_robot(t_end)
+    for o in carried:
+        sim.trace_object(o, t_end)
+    for o in movers + pushed:
+        sim.rec.end("Moving", (o if o != sim.robot.name else "robot",), t_end)
+    sim.rec.end("Moving", ("robot",), t_end, "B")
+    sim.belief.robot_pose = sim.pose
+    sim.set_robot_place(t_end)
+    if blocked:
+        raise F.BlockedByObstacle(f"the base ran into {blocked} at ({prev[1]:.2f}, {prev[2]:.2f})")
+    return t_end
+
+
+def _push(sim: Sim, other: str, p, t: float, pushed: list[str]) -> None:
+    """The base shoves a light body out of its way (along the contact normal, in the floor plane)."""
+    nx, ny = p[7][0], p[7][1]
+    norm = math.hypot(nx, ny)
+    if norm < 1e-9:
+        return
+    depth = p[8] - 0.001
+    pos, q = sim.world.full_pose(other)
+    new = (pos[0] + nx / norm * depth, pos[1] + ny / norm * depth, pos[2])
+    sim.world.set_pose(other, new, q)
+    sim.trace_object(other, t)
+    if other not in pushed:
+        pushed.append(other)
+        sim.rec.event("LocChange", (other,), t)
+        sim.rec.begin("Moving", (other,), t)
