@@ -103,7 +103,7 @@ def probcog_query(
         evidence: Optional[Path] = typer.Option(None, "--evidence", help="file of ground atoms, one a line"),
         query: list[str] = typer.Option(..., "--query", help="atom pattern, e.g. usesAnyIn(P1,?u,M); repeatable"),
         method: str = typer.Option("auto", "--method", help="auto | exact | sampling"),
-        samples: int = typer.Option(10000, "--samples", min=1), seed: int = typer.Option(0, "--seed"),
+        samples: int = typer.Option(20000, "--samples", min=1), seed: int = typer.Option(0, "--seed"),
         as_json: bool = typer.Option(False, "--json", help="print one JSON object")) -> None:
     """Probabilities of the ground atoms matching the query patterns, given the evidence."""
     from app.probcog.database import Database

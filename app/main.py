@@ -5,7 +5,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 
-from app.api import health, jobs, plans
+from app.api import health, jobs, plans, probcog
 from app.repository import NotFound
 
 API_PREFIX = "/api/v1"
@@ -36,6 +36,7 @@ def create_app() -> FastAPI:
     api.include_router(health.router, prefix=API_PREFIX)
     api.include_router(plans.router, prefix=API_PREFIX)
     api.include_router(jobs.router, prefix=API_PREFIX)
+    api.include_router(probcog.router, prefix=API_PREFIX)
     return api
 
 

@@ -51,6 +51,7 @@ class Base(DeclarativeBase):
 
 
 class PlanStatus(str, enum.Enum):
+    schema = "schema"          # a plan with open parameters (set-the-table(persons, meal))
     imported = "imported"      # generated from a how-to, not yet projected
     debugged = "debugged"      # projected, its flaws repaired
     optimized = "optimized"    # transformed to be faster and still flawless

@@ -128,7 +128,8 @@ def list_plans(session: Session, *, task_concept: str | None = None, status: Pla
 
 def find_plans_by_command(session: Session, task_concept: str, signature: str, scene: str = "") -> Sequence[Plan]:
     """The plan library lookup: plans for this command, best status first, newest first."""
-    order = {PlanStatus.optimized: 0, PlanStatus.debugged: 1, PlanStatus.flawed: 2, PlanStatus.imported: 3}
+    order = {PlanStatus.optimized: 0, PlanStatus.debugged: 1, PlanStatus.schema: 2, PlanStatus.flawed: 3,
+             PlanStatus.imported: 4}
     plans = session.scalars(select(Plan).where(Plan.task_concept == task_concept, Plan.signature == signature,
                                                Plan.scene == scene)).all()
     return sorted(plans, key=lambda p: (order[p.status], -p.id))
@@ -146,3 +147,50 @@ def get_version(session: Session, plan_id: int, number: int) -> PlanVersion:
     if row is None:
         raise NotFound(f"plan {plan_id} has no version {number}")
     return row
+
+
+# --- the plan library's storage (planlib.library.PlanStore over these tables) ------------
+
+
+class SqlPlanStore:
+    """``app.planlib.library.PlanStore`` on the service database, inside the caller's session.
+
+    The library speaks plan JSON text; the table keeps it as a JSON document.  Several plans
+    may answer one command (one per imported how-to): the best status, then the newest, wins.
+    """
+
+    def __init__(self, session: Session):
+        self.session = session
+
+    def find_plan(self, task_concept: str, signature: str, scene: str):
+        plans = find_plans_by_command(self.session, task_concept, signature, scene)
+        return self.latest_version(plans[0].id) if plans else None
+
+    def save_version(self, task_concept, signature, scene, plan_json, status, parent_version,
+                     projected_duration, flaws, transformations) -> tuple[int, int]:
+        plans = find_plans_by_command(self.session, task_concept, signature, scene)
+        data = json.loads(plan_json)
+        plan = plans[0] if plans else create_plan(self.session, task_concept=task_concept, signature=signature,
+                                                  scene=scene, title=_title_of(data, task_concept),
+                                                  status=PlanStatus(status))
+        version = add_version(self.session, plan, plan_json=data, status=PlanStatus(status),
+                              parent_version=parent_version, projected_duration=projected_duration,
+                              flaws=[dict(f) for f in flaws], transformations=[dict(t) for t in transformations])
+        return plan.id, version.version
+
+    def latest_version(self, plan_id: int):
+        from app.planlib.library import StoredPlan
+        plan = self.session.get(Plan, plan_id)
+        if plan is None or plan.latest_version == 0:
+            return None
+        row = get_version(self.session, plan_id, plan.latest_version)
+        return StoredPlan(plan_id=plan.id, version=row.version, task_concept=plan.task_concept,
+                          signature=plan.signature, scene=plan.scene,
+                          plan_json=json.dumps(row.plan_json, ensure_ascii=False), status=plan.status.value,
+                          parent_version=row.parent_version, projected_duration=row.projected_duration,
+                          flaws=tuple(row.flaws), transformations=tuple(row.transformations))
+
+
+def _title_of(data: dict[str, Any], fallback: str) -> str:
+    title = data.get("title") if isinstance(data, dict) else None
+    return str(title) if title else fallback

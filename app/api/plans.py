@@ -1,7 +1,7 @@
 """Browse the plan library: list (filters, pages, total), one plan, its versions, one version."""
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query
 from fastapi.responses import Response
@@ -63,6 +63,21 @@ def list_plans(session: SessionDep,
 def get_plan(plan_id: int, session: SessionDep) -> Response:
     body = PlanOut.model_validate(repo.get_plan(session, plan_id))
     return Response(body.model_dump_json(), media_type="application/json")
+
+
+@router.get("/{plan_id}/export", responses={**NOT_FOUND, 200: {"content": {
+    "application/json": {}, "text/plain": {"example": "[Walk] <kitchen_table> (1)\n[Grab] <cup> (1)\n"
+                                                      "[PutBack] <cup> (1) <kitchen_table> (1)"}}}},
+            summary="The latest version as JSON, s-expression, behaviour tree or VirtualHome program")
+def export_plan(plan_id: int, session: SessionDep,
+                format: Annotated[Literal["json", "sexpr", "bt", "virtualhome"], Query(
+                    description="json (canonical), sexpr (RPL/CRAM-like), bt (py_trees), virtualhome")] = "json",
+                version: Annotated[int | None, Query(ge=1, description="default: the latest")] = None) -> Response:
+    from app.planlib.export import MEDIA_TYPES, export
+    from app.planlib.serialize import plan_from_dict
+    plan = repo.get_plan(session, plan_id)
+    row = repo.get_version(session, plan_id, version or plan.latest_version)
+    return Response(export(plan_from_dict(row.plan_json), format), media_type=MEDIA_TYPES[format])
 
 
 @router.get("/{plan_id}/versions", response_model=list[VersionOut], responses=NOT_FOUND,

@@ -144,3 +144,6 @@ def concept_for_synset(name: str) -> str | None:
 
 def synsets_for_concept(concept: str) -> tuple[str, ...]:
     return load_mapping().synsets_for_concept(concept)
+
+
+from app.kb.disambiguation_data import disambiguation_stats  # noqa: E402,F401 - re-exported for the importer

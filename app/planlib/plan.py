@@ -56,8 +56,9 @@ class Node:
     def __post_init__(self) -> None:
         if not isinstance(self.id, str) or not self.id:
             raise PlanStructureError(f"{self.kind} node needs a non-empty string id, got {self.id!r}")
-        if isinstance(self.tags, (list, set, frozenset)):
-            object.__setattr__(self, "tags", tuple(sorted(set(self.tags))))
+        if isinstance(self.tags, str) or not all(isinstance(t, str) for t in self.tags):
+            raise PlanStructureError(f"{self.kind} node tags must be strings, got {self.tags!r}")
+        object.__setattr__(self, "tags", tuple(sorted(set(self.tags))))
         for f in fields(self):
             if f.name in ("nodes",):
                 v = getattr(self, f.name)

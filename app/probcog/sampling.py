@@ -71,6 +71,8 @@ class _Oracle:
 
 
 def _draw(probs: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    if probs.shape[1] == 2:
+        return (rng.random(len(probs)) * (probs[:, 0] + probs[:, 1]) >= probs[:, 0]).astype(np.int64)
     cum = np.cumsum(probs, axis=1)
     u = rng.random(len(probs)) * cum[:, -1]
     return np.minimum((cum <= u[:, None]).sum(axis=1), probs.shape[1] - 1)
@@ -88,6 +90,8 @@ def sample_component(net: GroundNetwork, comp: Component, targets: list[int], sa
         raise UnsatisfiableEvidenceError("no assignment satisfies the hard constraints given the evidence")
     cpos = {a: k for k, a in enumerate(constrained)}
     prefix = np.zeros((samples, len(constrained)), dtype=np.int64)
+    code = np.zeros(samples, dtype=np.int64)  # the prefix as one mixed-radix number (while it fits)
+    radix = 1
 
     def column(j: int) -> np.ndarray:
         return values[j] if j in values else np.full(samples, net.evidence[j])
@@ -103,17 +107,24 @@ def sample_component(net: GroundNetwork, comp: Component, targets: list[int], sa
             probs = np.broadcast_to(flat[0], (samples, card))
         if use_search and v in cpos:
             k = cpos[v]
-            keys, inverse = np.unique(prefix[:, :k], axis=0, return_inverse=True)
+            if radix < 2 ** 62:
+                _, first, inverse = np.unique(code, return_index=True, return_inverse=True)
+                keys = prefix[first, :k]
+            else:
+                keys, inverse = np.unique(prefix[:, :k], axis=0, return_inverse=True)
             masks = np.array([[oracle.solvable(tuple(int(x) for x in key) + (val,)) for val in range(card)]
                               for key in keys], dtype=float)
             probs = probs * masks[inverse.ravel()]
             mass = probs.sum(axis=1)
             weights *= mass
             probs = np.where(mass[:, None] > 0, probs, 1.0)
-        drawn = _draw(probs, rng)
+        drawn = probs.argmax(axis=1) if node.kind == "aggregate" else _draw(probs, rng)
         values[v] = drawn
         if v in cpos:
             prefix[:, cpos[v]] = drawn
+            if radix < 2 ** 62:
+                code = code * card + drawn
+                radix *= card
     for f in comp.factors:
         if f in values or (use_search and net.nodes[f].kind == "constraint"):
             continue

@@ -20,7 +20,7 @@ from app.probcog.database import Database, parse_atom
 from app.probcog.errors import ModelSyntaxError, ProbcogError, QueryError
 from app.probcog.ground import GroundNetwork, atom_name, components, ground, relevant
 
-DEFAULT_SAMPLES = 10000
+DEFAULT_SAMPLES = 20000
 MODELS_DIR = Path(__file__).parent / "models"
 DEFAULT_MODEL = MODELS_DIR / "table_setting.yaml"
 DEFAULT_OBSERVATIONS = MODELS_DIR / "table_setting_observations.yaml"

@@ -6,7 +6,7 @@ computations the process modules share (motion-profile times, reach tests, carry
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from importlib import resources
 
@@ -104,10 +104,10 @@ class RobotModel:
     camera: tuple[float, float, float]
     camera_fov: float
     camera_range: float
-    carry: dict
-    stackable: tuple[str, ...]
-    two_handed: tuple[str, ...]
-    durations: Durations
+    carry: dict = field(compare=False)
+    stackable: tuple[str, ...] = ()
+    two_handed: tuple[str, ...] = ()
+    durations: Durations | None = None
 
     @property
     def half(self) -> float:

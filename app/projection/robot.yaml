@@ -7,7 +7,7 @@ torso_offset:  {value: -0.10, unit: m,  source: "pr2_description: torso_lift_lin
 shoulder_y:    {value: 0.188, unit: m,  source: "pr2_description: shoulder_pan joints at y = +-0.188 m"}
 shoulder_x:    {value: -0.05, unit: m,  source: "pr2_description: shoulder_pan joints at x = -0.05 m"}
 shoulder_z:    {value: [0.80, 1.11], unit: m, source: "pr2_description: shoulder at 0.80 m plus a 0-0.31 m torso lift"}
-reach:         {value: 0.82,  unit: m,  source: "pr2_description: upper arm 0.40 m + forearm 0.321 m + wrist to grasp point ~0.10 m"}
+reach:         {value: 0.85,  unit: m,  source: "pr2_description: upper arm 0.40 m + forearm 0.321 m + wrist to grasp point ~0.13 m"}
 payload:       {value: 1.8,   unit: kg, source: "PR2 arm payload 1.8 kg (DESIGN.md facts)"}
 min_reach:     {value: 0.25,  unit: m,  source: "assumption: closer than this the arm cannot bend to the target"}
 camera:        {value: [-0.05, 0.0, 1.35], unit: m, source: "PR2 head stereo camera about 1.35 m above the floor (torso down)"}

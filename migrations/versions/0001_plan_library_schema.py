@@ -65,7 +65,7 @@ def upgrade() -> None:
     sa.Column('signature', sa.String(length=500), nullable=False),
     sa.Column('scene', sa.String(length=100), nullable=False),
     sa.Column('title', sa.String(length=500), nullable=False),
-    sa.Column('status', sa.Enum('imported', 'debugged', 'optimized', 'flawed', name='plan_status', native_enum=False, length=16), nullable=False),
+    sa.Column('status', sa.Enum('schema', 'imported', 'debugged', 'optimized', 'flawed', name='plan_status', native_enum=False, length=16), nullable=False),
     sa.Column('howto_id', sa.Integer(), nullable=True),
     sa.Column('latest_version', sa.Integer(), nullable=False),
     sa.Column('created_at', sa.DateTime(timezone=True), nullable=False),

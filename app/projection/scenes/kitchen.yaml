@@ -72,6 +72,12 @@ objects:
   - {id: napkin-3, class: Napkin, support: napkin-2}
   - {id: tray-0, class: Tray, support: counter, at: [0.4, 0.0]}
   - {id: pancake-mix-0, class: PancakeMix, support: counter, at: [-0.1, -0.2]}
+  # sink: one place setting left to dry after washing up
+  - {id: plate-4, class: DinnerPlate, support: sink, at: [-0.2, 0.0]}
+  - {id: cup-4, class: DrinkingMug, support: sink, at: [0.2, 0.17]}
+  - {id: fork-4, class: DinnerFork, support: sink, at: [0.18, -0.02]}
+  - {id: knife-4, class: TableKnife, support: sink, at: [0.18, -0.1]}
+  - {id: spoon-4, class: Spoon-SilverwarePiece, support: sink, at: [0.18, -0.2]}
   # stove: pot and pan
   - {id: pot-0, class: StoveTopCookingPot, support: stove, at: [-0.16, 0.1]}
   - {id: pan-0, class: OmelettePan, support: stove, at: [0.16, -0.1]}
@@ -82,10 +88,10 @@ objects:
   - {id: plate-3, class: DinnerPlate, support: plate-2}
   - {id: bowl-0, class: Bowl-Eating, support: cupboard.shelf-0, at: [0.2, 0.0]}
   - {id: bowl-1, class: Bowl-Eating, support: bowl-0}
-  - {id: cup-0, class: Cup, support: cupboard.shelf-1, at: [-0.34, -0.1]}
-  - {id: cup-1, class: Cup, support: cupboard.shelf-1, at: [-0.22, -0.1]}
-  - {id: cup-2, class: Cup, support: cupboard.shelf-1, at: [-0.10, -0.1]}
-  - {id: cup-3, class: Cup, support: cupboard.shelf-1, at: [0.02, -0.1]}
+  - {id: cup-0, class: DrinkingMug, support: cupboard.shelf-1, at: [-0.34, -0.1]}
+  - {id: cup-1, class: DrinkingMug, support: cupboard.shelf-1, at: [-0.22, -0.1]}
+  - {id: cup-2, class: DrinkingMug, support: cupboard.shelf-1, at: [-0.10, -0.1]}
+  - {id: cup-3, class: DrinkingMug, support: cupboard.shelf-1, at: [0.02, -0.1]}
   - {id: glass-0, class: DrinkingGlass, support: cupboard.shelf-1, at: [0.14, -0.1]}
   - {id: glass-1, class: DrinkingGlass, support: cupboard.shelf-1, at: [0.24, -0.1]}
   - {id: glass-2, class: DrinkingGlass, support: cupboard.shelf-1, at: [0.34, -0.1]}

@@ -1,0 +1,144 @@
+"""Geometry the reasoning rules share: entity positions and extents in the belief, the diner's
+frame of a seat, and candidate base poses around a target (paper 003's ``(to reach)`` / ``(to see)``).
+
+Everything here reads the belief state only: the robot reasons with what it believes (a chair
+that was moved but not perceived is still where the map says).
+"""
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+from app.projection import furniture as fz
+from app.projection.belief import BeliefState
+from app.projection.navmap import footprint_free
+from app.projection.placement import BasePose
+from app.projection.robot import RobotModel
+from app.projection.shapes2d import Rect
+
+REACH_RADII = (0.5, 0.6, 0.7, 0.8)
+SEE_RADII = (0.8, 1.0, 1.3, 1.6)
+ANGLE_OFFSETS = (0.0, 0.3, -0.3, 0.6, -0.6, 1.0, -1.0)
+MAX_POSES = 10
+
+
+def unit(a: float) -> tuple[float, float]:
+    return math.cos(a), math.sin(a)
+
+
+def entity_point(belief: BeliefState, eid: str) -> tuple[float, float, float]:
+    """Centre x, y and top z of an object or piece of furniture, as believed."""
+    if eid in belief.objects_:
+        b = belief.objects_[eid]
+        return b.pose[0], b.pose[1], b.top
+    f = belief.furniture[eid]
+    return f.center[0], f.center[1], f.size[2]
+
+
+def half_extent(belief: BeliefState, eid: str | None, direction: tuple[float, float], size=None, yaw=0.0,
+                round_=False) -> float:
+    """Half the extent of an entity (or of a size at ``yaw``) along ``direction``."""
+    if eid is not None:
+        if eid in belief.objects_:
+            b = belief.objects_[eid]
+            size, yaw, round_ = b.geom.size, b.pose[3], b.geom.primitive == "cylinder"
+        elif eid in belief.furniture:
+            f = belief.furniture[eid]
+            size, yaw, round_ = f.size, f.yaw, False
+        else:
+            return 0.0
+    if size is None:
+        return 0.0
+    if round_:
+        return max(size[0], size[1]) / 2
+    c, s = math.cos(yaw), math.sin(yaw)
+    ax, ay = direction[0] * c + direction[1] * s, -direction[0] * s + direction[1] * c
+    return abs(ax) * size[0] / 2 + abs(ay) * size[1] / 2
+
+
+def chair_forward(belief: BeliefState, chair: str) -> tuple[float, float]:
+    """The direction a person sitting on ``chair`` faces (furniture fronts are on local -y)."""
+    f = belief.furniture[chair]
+    return math.sin(f.yaw), -math.cos(f.yaw)
+
+
+def nearest_seat_chair(belief: BeliefState, x: float, y: float) -> str | None:
+    seats = belief.spec.seats_of()
+    if not seats:
+        return None
+    return min(seats, key=lambda s: math.dist(belief.furniture[s.chair].center, (x, y))).chair
+
+
+def table_in_front(belief: BeliefState, chair: str) -> str | None:
+    """The table a chair stands at (the seat's table, else the nearest table)."""
+    for s in belief.spec.seats:
+        if s.chair == chair:
+            return s.table
+    tables = [f for f in belief.furniture.values() if f.kind == "table"]
+    if not tables:
+        return None
+    c = belief.furniture[chair].center
+    return min(tables, key=lambda t: math.dist(t.center, c)).id
+
+
+def edge_point(belief: BeliefState, table: str, x: float, y: float) -> tuple[float, float]:
+    """The point of the table's edge nearest to (x, y)."""
+    f = belief.furniture[table]
+    r = fz.footprint(f)
+    lx, ly = r.to_local(x, y)
+    return r.to_world(max(-r.hx, min(r.hx, lx)), max(-r.hy, min(r.hy, ly)))
+
+
+def approach_directions(belief: BeliefState, around: str | None, x: float, y: float) -> list[float]:
+    """Headings (from the target outwards) to stand at, best first."""
+    if around is None or around not in belief.furniture:
+        return [a * math.pi / 2 for a in range(4)]
+    f = belief.furniture[around]
+    front = math.atan2(-math.cos(f.yaw), math.sin(f.yaw))
+    if f.kind != "table":
+        return [front]
+    r = fz.footprint(f)
+    lx, ly = r.to_local(x, y)
+    edges = [(r.hx - lx, 0.0), (r.hx + lx, math.pi), (r.hy - ly, math.pi / 2), (r.hy + ly, -math.pi / 2)]
+    return [f.yaw + a for _, a in sorted(edges)]
+
+
+def moving_obstacles(belief: BeliefState, around: str | None) -> tuple[tuple[str, Rect], ...]:
+    """The open door / drawer of a container the robot is about to use: keep out of its way."""
+    if around in belief.furniture and belief.furniture[around].kind in ("cupboard", "drawer"):
+        rect = fz.moving_footprint(belief.furniture[around], True)
+        return ((f"{around}.open", rect),) if rect is not None else ()
+    return ()
+
+
+def base_poses(belief: BeliefState, robot: RobotModel, point: tuple[float, float, float], around: str | None,
+               purpose: str = "reach") -> tuple[BasePose, ...]:
+    obstacles = belief.obstacles() + moving_obstacles(belief, around)
+    dirs = tuple(approach_directions(belief, around, point[0], point[1]))
+    key = tuple(round(v, 3) for v in point)
+    return _poses(robot, key, dirs, obstacles, belief.spec.bounds, purpose)
+
+
+@lru_cache(maxsize=8192)
+def _poses(robot: RobotModel, point, dirs, obstacles, bounds, purpose) -> tuple[BasePose, ...]:
+    out: list[BasePose] = []
+    x0, y0, x1, y1 = bounds
+    radii = REACH_RADII if purpose == "reach" else SEE_RADII
+    for d in dirs:
+        for off in ANGLE_OFFSETS:
+            for r in radii:
+                ux, uy = unit(d + off)
+                x, y = point[0] + r * ux, point[1] + r * uy
+                yaw = math.atan2(point[1] - y, point[0] - x)
+                h = robot.half
+                if not (x0 + h <= x <= x1 - h and y0 + h <= y <= y1 - h):
+                    continue
+                if not footprint_free(Rect(x, y, h, h, yaw), obstacles):
+                    continue
+                if purpose == "reach" and not any(robot.can_reach((x, y, yaw), a, point) for a in ("left", "right")):
+                    continue
+                out.append(BasePose(round(x, 4), round(y, 4), round(yaw, 4)))
+                break                      # the nearest radius in this direction is enough
+            if len(out) >= MAX_POSES:
+                return tuple(out)
+    return tuple(out)
