@@ -186,11 +186,20 @@ class SqlPlanStore:
         row = get_version(self.session, plan_id, plan.latest_version)
         return StoredPlan(plan_id=plan.id, version=row.version, task_concept=plan.task_concept,
                           signature=plan.signature, scene=plan.scene,
-                          plan_json=json.dumps(row.plan_json, ensure_ascii=False), status=plan.status.value,
+                          plan_json=_canonical(row.plan_json), status=plan.status.value,
                           parent_version=row.parent_version, projected_duration=row.projected_duration,
                           flaws=tuple(row.flaws), transformations=tuple(row.transformations))
 
 
+def _canonical(data: Any) -> str:
+    """Plan JSON text as planlib writes it (sorted keys, no spaces), so a stored plan round-trips."""
+    return json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False, allow_nan=False)
+
+
 def _title_of(data: dict[str, Any], fallback: str) -> str:
-    title = data.get("title") if isinstance(data, dict) else None
-    return str(title) if title else fallback
+    """The plan's ``("title", ...)`` meta entry (plans keep their title there), else the task."""
+    meta = data.get("meta") if isinstance(data, dict) else None
+    for entry in meta or ():
+        if isinstance(entry, (list, tuple)) and len(entry) == 2 and entry[0] == "title" and entry[1]:
+            return str(entry[1])
+    return fallback

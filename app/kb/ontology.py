@@ -307,7 +307,8 @@ class Ontology:
         """The more specific action concept the objects / goal landmarks call for, else the input.
 
         "put the dishes into the dishwasher": PuttingSomethingSomewhere -> LoadingADishwasher.
-        A rule applies when the action is a subclass of one of its sources and every condition it
+        Pass the classes of the direct objects (and of the wholes or noun modifiers they belong
+        to: "stove" of "stove top") and of the goal landmarks.  A rule applies when the action is a subclass of one of its sources and every condition it
         states (object, goal) is met by at least one known class.
         """
         self._require(action_concept)

@@ -144,3 +144,27 @@ def get_wordnet(cache_dir: Path | None = None) -> WordNetCorpusReader:
     """The shared WordNet 3.0 reader (one per cache folder; NLTK's reader caches synsets itself)."""
     folder = ensure_normalized(cache_dir)
     return _open(folder.resolve())
+
+
+def lookup_synsets(word: str, pos: str | None = None, wordnet: WordNetCorpusReader | None = None) -> list:
+    """Synsets of a word as written in a how-to, trying WordNet's spellings.
+
+    In order: the word itself (NLTK applies morphy, so "cups" finds cup), spaces or hyphens as
+    '_' ("place mat", "frying-pan"), and a solid compound split into two WordNet words when
+    WordNet has the joined lemma ("placemat" -> place_mat, "dishrack" -> dish_rack).
+    """
+    wn = wordnet or get_wordnet()
+    text = word.strip().lower()
+    if not text:
+        return []
+    for candidate in (text, text.replace(" ", "_").replace("-", "_")):
+        found = wn.synsets(candidate, pos)
+        if found:
+            return found
+    if text.isalpha():
+        for cut in range(3, len(text) - 2):
+            joined = f"{text[:cut]}_{text[cut:]}"
+            found = wn.synsets(joined, pos)
+            if found and wn.synsets(text[:cut]) and wn.synsets(text[cut:]):
+                return found
+    return []

@@ -188,7 +188,7 @@ def goals_for_action(action: ActionInstance, ids: IdGen, superclasses: Superclas
     tags = [f"action:{action.id}", f"concept:{action.concept}", f"step:{action.step_index}"]
     tags += [f"missing:{r}" for r in action.missing_roles]
     doc = action.text + (f" [when: {action.condition}]" if action.condition else "")
-    if entry is None:  # no method: an explicit gap
+    if entry is None or entry.get("goal") == "none":  # no method: an explicit gap
         spec = Perform(ActionDesig((("type", action.concept), ("object", _objects(action, des)[0])), ref=action.id))
         return (goal_node(spec, ids, tags=tuple(tags), doc=doc, label=f"{action.concept}({action.id})"),)
     builder = BUILDERS.get(entry.get("goal", ""))

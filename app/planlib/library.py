@@ -22,7 +22,8 @@ from app.planlib.tree import Param, Plan, substitute_plan
 
 #: the scene key of plans that do not depend on a scene
 ANY_SCENE = "*"
-STATUSES = ("schema", "generated", "debugged", "optimized", "failed")
+#: the statuses a stored plan version can have (the service's PlanStatus has the same values)
+STATUSES = ("schema", "imported", "debugged", "optimized", "flawed")
 
 
 def signature_of(names: Sequence[str]) -> str:
@@ -164,7 +165,7 @@ class PlanLibrary:
         return self.save_version(schema.plan, scene=scene, status=status, parent_version=parent_version,
                                  name=schema.name)
 
-    def save_version(self, plan: Plan, *, scene: str = ANY_SCENE, status: str = "generated",
+    def save_version(self, plan: Plan, *, scene: str = ANY_SCENE, status: str = "imported",
                      parent_version: int | None = None, projected_duration: float | None = None,
                      flaws: Sequence[Mapping[str, Any]] = (), transformations: Sequence[Mapping[str, Any]] = (),
                      name: str | None = None, signature: str | None = None) -> tuple[int, int]:

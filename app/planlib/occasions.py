@@ -15,7 +15,7 @@ from dataclasses import dataclass, fields
 from typing import ClassVar, Union
 
 from app.importer.types import Quant
-from app.planlib.designators import (ActionDesig, Designator, LocationDesig, Missing, ObjectDesig,
+from app.planlib.designators import (ActionDesig, LocationDesig, Missing, ObjectDesig,
                                      Var, describe)
 from app.planlib.errors import DesignatorError
 
@@ -213,4 +213,4 @@ GOAL_TYPES: dict[str, type[GoalSpec]] = {c.name: c for c in (Achieve, Perceive, 
 
 __all__ = ["ROBOT", "Occasion", "Loc", "ObjectInHand", "Contact", "Supporting", "Attached",
            "ObjectVisible", "Moving", "IsOpen", "SwitchedOn", "Contains", "Not", "GoalSpec",
-           "Achieve", "Perceive", "Perform", "OCCASION_TYPES", "GOAL_TYPES", "Designator"]
+           "Achieve", "Perceive", "Perform", "OCCASION_TYPES", "GOAL_TYPES"]

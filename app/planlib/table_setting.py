@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from app.planlib.designators import LocationDesig, ObjectDesig, Value, Var, an_action, an_object, to_reach
+from app.planlib.designators import LocationDesig, ObjectDesig, Value, Var, an_action, to_reach
 from app.planlib.errors import LibraryError
 from app.planlib.library import PlanSchema
 from app.planlib.methods import RETRIES, goal_node

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, fields, replace
 from app.planlib.designators import Designator, Value, Var, substitute, substitute_ref
 from app.planlib.errors import LibraryError, NodeNotFound, PlanStructureError
 from app.planlib.occasions import GoalSpec, Occasion
-from app.planlib.plan import ForEach, Goal, LikelyLet, LikelyLetSpec, Node, Seq
+from app.planlib.plan import ForEach, Goal, LikelyLet, LikelyLetSpec, Node, Seq, WithFailureHandling
 
 PLAN_SCHEMA_VERSION = 1
 
@@ -197,8 +197,10 @@ def substitute_node(node: Node, env: Mapping[str, Value]) -> Node:
         changes["label"] = substitute_ref(node.label, env)
     if any("?" in t for t in node.tags):
         changes["tags"] = tuple(substitute_ref(t, env) or t for t in node.tags)
+    if isinstance(node, WithFailureHandling) and any("?" in r for r in node.advance):
+        changes["advance"] = tuple(substitute_ref(r, env) or r for r in node.advance)
     for f in fields(node):
-        if f.name in ("id", "label", "tags", "doc", "nodes", "body", "spec", "bindings"):
+        if f.name in ("id", "label", "tags", "doc", "nodes", "body", "spec", "bindings", "advance"):
             continue
         old = getattr(node, f.name)
         new = _subst_any(old, env)

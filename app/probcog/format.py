@@ -50,7 +50,18 @@ class _Loader(yaml.SafeLoader):
         return out
 
 
+    def construct_sequence(self, node, deep=False):
+        out = _Seq(super().construct_sequence(node, deep=True))
+        out.item_lines = [item.start_mark.line + 1 for item in node.value]
+        return out
+
+
+class _Seq(list):
+    item_lines: list
+
+
 _Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _Loader.construct_mapping)
+_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _Loader.construct_sequence)
 
 
 def _atom(text, path, line) -> Atom:
@@ -118,28 +129,15 @@ def loads_model(text: str, path: str | Path = "<model>") -> Model:
         except (KeyError, TypeError):
             raise ModelSyntaxError("an aggregator needs child, over and parent", path, line) from None
     cons = []
-    cons_lines = _list_lines(text, lines.get("constraints"))
-    for k, c in enumerate(section("constraints", list)):
-        cons.append(Constraint(parse_formula(str(c), path, cons_lines[k] if k < len(cons_lines) else None), str(c)))
+    entries = section("constraints", list)
+    for c, line in zip(entries, getattr(entries, "item_lines", [None] * len(entries))):
+        cons.append(Constraint(parse_formula(str(c), path, line), str(c)))
     model = Model(model.name, model.domains, model.predicates, tuple(frags), tuple(aggs), tuple(cons),
                   model.description)
     try:
         return validate(model)
     except ModelError as exc:
         raise ModelError(f"{path}: {exc}") from None
-
-
-def _list_lines(text: str, start: int | None) -> list[int]:
-    """Line numbers of the items of a block list starting after line ``start``."""
-    if start is None:
-        return []
-    out = []
-    for no, line in enumerate(text.splitlines()[start:], start + 1):
-        if line.lstrip().startswith("- "):
-            out.append(no)
-        elif line.strip() and not line.startswith((" ", "\t", "-")):
-            break
-    return out
 
 
 def _table(model: Model, frag: Fragment, raw, path, line):

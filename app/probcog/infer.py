@@ -56,11 +56,19 @@ def _fill(adj: dict[int, set[int]], v: int) -> int:
     return sum(1 for k, a in enumerate(nb) for b in nb[k + 1:] if b not in adj[a])
 
 
-class _Prepared:
-    def __init__(self, net: GroundNetwork, comp: Component):
+def _pgmpy():
+    """pgmpy's classes, imported lazily (about 2 s) and without its deprecation chatter."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FutureWarning)
         from pgmpy.factors.discrete import DiscreteFactor
         from pgmpy.inference import VariableElimination
         from pgmpy.models import DiscreteMarkovNetwork
+    return DiscreteFactor, VariableElimination, DiscreteMarkovNetwork
+
+
+class _Prepared:
+    def __init__(self, net: GroundNetwork, comp: Component):
+        DiscreteFactor, VariableElimination, DiscreteMarkovNetwork = _pgmpy()
         self.variables = comp.variables
         cards = {v: len(net.nodes[v].values) for v in comp.variables}
         keep = set(comp.variables)

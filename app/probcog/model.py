@@ -135,7 +135,9 @@ class Model:
     def parent_values(self, fragment: Fragment, parent: Parent) -> tuple[str, ...]:
         if isinstance(parent, Atom):
             return self.values(parent.predicate)
-        typ = self.variable_types(fragment)[parent]
+        typ = self.variable_types(fragment).get(parent)
+        if typ not in self.domain_map:
+            raise ModelError(f"fragment {fragment.child}: parameter {parent!r} has unknown type {typ!r}")
         return self.domain_map[typ].values
 
     def with_tables(self, tables: dict[int, tuple[tuple[float, ...], ...]]) -> "Model":

@@ -138,10 +138,25 @@ def _query_atoms(patterns):
     return atoms
 
 
+def _check_patterns(model, atoms) -> None:
+    for atom in atoms:
+        pred = model.predicate_map.get(atom.predicate)
+        if pred is None or pred.logical:
+            raise QueryError(f"query {atom}: {atom.predicate!r} is not a random predicate of the model")
+        if len(atom.args) != len(pred.arg_types):
+            raise QueryError(f"query {atom}: {atom.predicate} takes {len(pred.arg_types)} arguments")
+        for a, t in zip(atom.args, pred.arg_types):
+            known = model.domain_map[t].values
+            if not a.startswith("?") and known and a not in known:
+                raise QueryError(f"query {atom}: {a!r} is not a constant of type {t} ({', '.join(known)})")
+
+
 def prepare(model, evidence, queries: list[str]):
     """Ground network and expanded query atoms (shared by :func:`query` and ``likely_let``)."""
     ev = _evidence(evidence)
-    net = ground(model, ev, _query_atoms(queries))
+    atoms = _query_atoms(queries)
+    _check_patterns(model, atoms)
+    net = ground(model, ev, atoms)
     return net, expand(net, queries)
 
 

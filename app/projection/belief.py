@@ -50,6 +50,8 @@ class BeliefState:
         self.anchors: dict[str, str] = {}
         self.map_version = 0
         self.robot_pose = layout.spec.robot_start
+        self.placing: str | None = None     # the object a location is being resolved for
+        self.placed: set[str] = set()       # objects the robot has put down in this projection
 
     # --- planlib's Belief protocol ------------------------------------------------------
     def objects(self) -> Iterable[str]:

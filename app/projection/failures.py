@@ -7,7 +7,11 @@ from __future__ import annotations
 
 
 class PlanFailure(Exception):
-    """Base class of every failure of a projected action."""
+    """Base class of every failure of a projected action; ``time`` is when it was noticed."""
+
+    def __init__(self, message: str = "", time: float | None = None) -> None:
+        super().__init__(message)
+        self.time = time
 
 
 class ObjectNotFound(PlanFailure):

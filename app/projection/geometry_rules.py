@@ -16,7 +16,7 @@ from app.projection.placement import BasePose
 from app.projection.robot import RobotModel
 from app.projection.shapes2d import Rect
 
-REACH_RADII = (0.5, 0.6, 0.7, 0.8)
+REACH_RADII = (0.5, 0.6, 0.7, 0.75, 0.8)
 SEE_RADII = (0.8, 1.0, 1.3, 1.6)
 ANGLE_OFFSETS = (0.0, 0.3, -0.3, 0.6, -0.6, 1.0, -1.0)
 MAX_POSES = 10
@@ -129,13 +129,16 @@ def _poses(robot: RobotModel, point, dirs, obstacles, bounds, purpose) -> tuple[
             for r in radii:
                 ux, uy = unit(d + off)
                 x, y = point[0] + r * ux, point[1] + r * uy
-                yaw = math.atan2(point[1] - y, point[0] - x)
                 h = robot.half
                 if not (x0 + h <= x <= x1 - h and y0 + h <= y <= y1 - h):
                     continue
-                if not footprint_free(Rect(x, y, h, h, yaw), obstacles):
-                    continue
-                if purpose == "reach" and not any(robot.can_reach((x, y, yaw), a, point) for a in ("left", "right")):
+                face = math.atan2(point[1] - y, point[0] - x)
+                turn = math.atan2(robot.shoulder_y, r)       # bring one shoulder in line with the target
+                yaw = next((w for w in (face, face + turn, face - turn)
+                            if footprint_free(Rect(x, y, h, h, w), obstacles)
+                            and (purpose != "reach" or any(robot.can_reach((x, y, w), a, point)
+                                                           for a in ("left", "right")))), None)
+                if yaw is None:
                     continue
                 out.append(BasePose(round(x, 4), round(y, 4), round(yaw, 4)))
                 break                      # the nearest radius in this direction is enough

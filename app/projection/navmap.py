@@ -17,6 +17,8 @@ from app.projection.shapes2d import Rect, intersects
 
 RESOLUTION = 0.1
 CLEARANCE = 0.02      # beyond the inscribed radius the planner keeps from believed obstacles
+SOFT = 0.75           # m from obstacles within which a cell costs extra (a costmap's inflation)
+SOFT_WEIGHT = 4.0     # extra cost per cell step per metre inside SOFT
 SQRT2 = math.sqrt(2.0)
 
 
@@ -39,6 +41,7 @@ class Grid:
             np.minimum(dist, d, out=dist)
         self.dist = dist
         self.free = (dist >= inflation).ravel().tolist()
+        self.penalty = (np.maximum(SOFT - dist, 0.0) * SOFT_WEIGHT).ravel().tolist()
         self.obstacles = obstacles
 
     def cell(self, x: float, y: float) -> tuple[int, int]:
@@ -67,16 +70,20 @@ class Grid:
                 return best[1]
         return None
 
-    def line_free(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    def line_free(self, a: tuple[float, float], b: tuple[float, float], keep_soft: bool = False) -> bool:
+        """Every cell on the segment is free (and, with ``keep_soft``, no nearer to obstacles than
+        the segment's ends or :data:`SOFT`, so shortcuts do not undo the soft inflation)."""
         n = max(2, int(math.dist(a, b) / (RESOLUTION * 0.5)) + 1)
+        floor = min(SOFT, self.dist[self.cell(*a)], self.dist[self.cell(*b)]) - 0.05 if keep_soft else -math.inf
         for k in range(n + 1):
             t = k / n
-            if not self.is_free(*self.cell(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)):
+            i, j = self.cell(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
+            if not self.is_free(i, j) or self.dist[i, j] < floor:
                 return False
         return True
 
     def astar(self, start: tuple[int, int], goal: tuple[int, int]) -> list[tuple[int, int]] | None:
-        ny, free = self.ny, self.free
+        ny, free, penalty = self.ny, self.free, self.penalty
         s, g = start[0] * ny + start[1], goal[0] * ny + goal[1]
         gi, gj = goal
 
@@ -107,7 +114,7 @@ class Grid:
                 nk = ni * ny + nj
                 if not free[nk] or (di and dj and not (free[i * ny + nj] and free[ni * ny + j])):
                     continue
-                nc = cost + w
+                nc = cost + w * (1.0 + penalty[nk])
                 if nc < best.get(nk, math.inf):
                     best[nk] = nc
                     parent[nk] = k
@@ -131,7 +138,7 @@ def _plan_cells(grid: Grid, start: tuple[int, int], goal: tuple[int, int]) -> tu
     k = 0
     while k < len(pts) - 1:                      # greedy line-of-sight shortcuts
         nxt = len(pts) - 1
-        while nxt > k + 1 and not grid.line_free(pts[k], pts[nxt]):
+        while nxt > k + 1 and not grid.line_free(pts[k], pts[nxt], keep_soft=True):
             nxt -= 1
         out.append(pts[nxt])
         k = nxt
@@ -163,3 +170,13 @@ def footprint_free(rect: Rect, obstacles: tuple[tuple[str, Rect], ...], margin: 
         if intersects(grown, r):
             return False
     return True
+
+
+def clearance(obstacles: tuple[tuple[str, Rect], ...], x: float, y: float) -> float:
+    """Exact distance from a point to the nearest believed obstacle."""
+    best = math.inf
+    for _, r in obstacles:
+        lx, ly = r.to_local(x, y)
+        qx, qy = abs(lx) - r.hx, abs(ly) - r.hy
+        best = min(best, math.hypot(max(qx, 0.0), max(qy, 0.0)) + min(max(qx, qy), 0.0))
+    return best

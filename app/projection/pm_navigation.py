@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from app.projection import failures as F
-from app.projection.navmap import CLEARANCE, grid_for, plan_path
+from app.projection.navmap import CLEARANCE, clearance, grid_for, plan_path
 from app.projection.robot import profile_position, profile_time
 from app.projection.sim import Sim
 
@@ -28,11 +28,22 @@ def wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def motion(start, waypoints, goal_yaw, d) -> list[tuple[float, float, float, float]]:
-    """Timed samples (t, x, y, yaw) of rotate-drive-...-rotate along the waypoints."""
+def motion(start, waypoints, goal_yaw, d, backup: float = 0.0) -> list[tuple[float, float, float, float]]:
+    """Timed samples (t, x, y, yaw): back up ``backup`` m, then rotate-drive-...-rotate."""
     x, y, yaw = start
     t = 0.0
     out = [(0.0, x, y, yaw)]
+    if backup > 0:
+        dur = profile_time(backup, d.backward_speed, d.acceleration)
+        n = max(1, int(backup / STEP) + 1)
+        for k in range(1, n + 1):
+            tk = dur * k / n
+            s = profile_position(tk, backup, d.backward_speed, d.acceleration)
+            out.append((tk, x - s * math.cos(yaw), y - s * math.sin(yaw), yaw))
+        x, y = x - backup * math.cos(yaw), y - backup * math.sin(yaw)
+        t = dur
+        start = (x, y, yaw)
+        waypoints = [(x, y)] + list(waypoints[1:])
     legs = []
     for wx, wy in waypoints[1:]:
         dist = math.hypot(wx - x, wy - y)
@@ -70,6 +81,35 @@ def motion(start, waypoints, goal_yaw, d) -> list[tuple[float, float, float, flo
     return out
 
 
+def _backup(sim: Sim, path) -> float:
+    """How far to back out first so that turning on the spot sweeps nothing believed."""
+    obstacles = sim.belief.obstacles()
+    x, y, yaw = sim.pose
+    need = sim.robot.radius + CLEARANCE
+    if len(path) < 2 or clearance(obstacles, x, y) >= need:
+        return 0.0
+    heading = math.atan2(path[1][1] - y, path[1][0] - x)
+    if abs(wrap(heading - yaw)) < 0.3:
+        return 0.0
+    for back in (0.15, 0.25, 0.35, 0.5, 0.7, 0.9):
+        if clearance(obstacles, x - back * math.cos(yaw), y - back * math.sin(yaw)) >= need:
+            return back
+    return 0.0
+
+
+def _dock(grid, path, goal) -> list:
+    """End with a straight drive along the goal heading, so the base turns away from furniture."""
+    if len(path) < 2:
+        return path
+    for back in (0.5, 0.35, 0.2):
+        pre = (goal[0] - back * math.cos(goal[2]), goal[1] - back * math.sin(goal[2]))
+        if math.dist(path[-2], goal[:2]) <= back + 1e-6:
+            break
+        if grid.is_free(*grid.cell(*pre)) and grid.line_free(path[-2], pre):
+            return path[:-1] + [pre, path[-1]]
+    return path
+
+
 def _candidates(sim: Sim, movers: list[str]) -> tuple[list[str], np.ndarray]:
     names, boxes = [], []
     skip = set(movers) | {sim.robot.name}
@@ -90,8 +130,10 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     path = plan_path(grid, (sim.pose[0], sim.pose[1]), (goal[0], goal[1]))
     if path is None:
         raise F.NoPath(f"no path on the belief map from ({sim.pose[0]:.2f}, {sim.pose[1]:.2f}) "
-                       f"to ({goal[0]:.2f}, {goal[1]:.2f})")
-    samples = motion(sim.pose, path, goal[2], d)
+                       f"to ({goal[0]:.2f}, {goal[1]:.2f})", t0 + d.goal_overhead)
+    path = _dock(grid, path, goal)
+    backup = _backup(sim, path)
+    samples = motion(sim.pose, path, goal[2], d, backup)
     t_start = t0 + d.goal_overhead
     if len(samples) <= 1:
         return t_start
@@ -135,7 +177,8 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
                             _push(sim, other, p, t, pushed)
                         elif p[8] < -BLOCK_DEPTH:
                             blocked = other
-            for pair in sorted(sim.contacts - touching_now):
+            mover_names = {"robot", *carried}
+            for pair in sorted(p_ for p_ in sim.contacts - touching_now if p_[0] in mover_names):
                 sim.rec.event("CollisionEnd", pair, t)
                 sim.rec.end("Contact", pair, t)
                 sim.contacts.discard(pair)
@@ -156,7 +199,7 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     sim.belief.robot_pose = sim.pose
     sim.set_robot_place(t_end)
     if blocked:
-        raise F.BlockedByObstacle(f"the base ran into {blocked} at ({prev[1]:.2f}, {prev[2]:.2f})")
+        raise F.BlockedByObstacle(f"the base ran into {blocked} at ({prev[1]:.2f}, {prev[2]:.2f})", t_end)
     return t_end
 
 

@@ -11,6 +11,7 @@ import math
 
 from app.projection import failures as F
 from app.projection.sim import Sim
+from app.projection.shapes2d import Rect
 from app.projection.trace import Interval
 
 
@@ -46,7 +47,7 @@ def visible(sim: Sim, obj: str, pose=None) -> tuple[bool, str]:
     if abs(bearing) > sim.robot.camera_fov / 2:
         return False, f"{obj} is outside the field of view ({math.degrees(bearing):.0f} deg off the heading)"
     pts = sample_points(sim, obj)
-    hits = sim.world.rays([cam] * len(pts), pts)
+    hits = sim.world.rays([cam] * len(pts), pts, ignore=sim.robot.name)
     if obj in hits:
         return True, ""
     blockers = sorted({h for h in hits if h and h != obj})
@@ -62,7 +63,7 @@ def perceive(sim: Sim, obj: str, task: str | None, t0: float, ref: str | None = 
     else:
         ok, why = visible(sim, obj)
     if not ok:
-        raise F.ObjectNotFound(f"cannot see {obj}: {why}")
+        raise F.ObjectNotFound(f"cannot see {obj}: {why}", t1)
     sim.rec.trace.intervals.append(Interval("ObjectVisible", (obj,), t0, t1, "W"))
     sim.rec.event("ObjectPerceived", (obj,), t1, "B")
     (x, y, z), yaw = sim.world.pose(obj)
@@ -71,4 +72,22 @@ def perceive(sim: Sim, obj: str, task: str | None, t0: float, ref: str | None = 
     sim.believe_place(obj, sim.place_of(obj), t1)
     if ref:
         sim.belief.anchors[ref] = obj
+    return t1
+
+
+def perceive_furniture(sim: Sim, fid: str, task: str | None, t0: float, ref: str | None = None) -> float:
+    """Look at a piece of furniture (a chair): its true pose enters the belief map."""
+    sim.rec.expect(task, [f"ObjectPerceived({fid})"])
+    t1 = t0 + sim.robot.durations.detect
+    f = sim.belief.furniture[fid]
+    (x, y, _), yaw = sim.world.pose(fid)
+    cam = camera_position(sim)
+    bearing = (math.atan2(y - cam[1], x - cam[0]) - sim.pose[2] + math.pi) % (2 * math.pi) - math.pi
+    if math.dist(cam[:2], (x, y)) > sim.robot.camera_range or abs(bearing) > sim.robot.camera_fov / 2:
+        raise F.ObjectNotFound(f"cannot see {fid}: not in the field of view", t1)
+    sim.rec.trace.intervals.append(Interval("ObjectVisible", (fid,), t0, t1, "W"))
+    sim.rec.event("ObjectPerceived", (fid,), t1, "B")
+    sim.belief.know_furniture(fid, Rect(x, y, f.size[0] / 2, f.size[1] / 2, yaw))
+    if ref:
+        sim.belief.anchors[ref] = fid
     return t1

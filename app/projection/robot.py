@@ -40,6 +40,7 @@ def _values(tree: dict) -> dict:
 class Durations:
     forward_speed: float
     sideways_speed: float
+    backward_speed: float
     rotation_speed: float
     acceleration: float
     rotation_accel: float

@@ -128,10 +128,16 @@ class World:
         pts = self.closest(a, b, distance)
         return min(p[8] for p in pts) if pts else None
 
-    def rays(self, starts: list, ends: list) -> list[str | None]:
-        """The first body each ray hits (its name), None when a ray hits nothing."""
+    def rays(self, starts: list, ends: list, ignore: str | None = None) -> list[str | None]:
+        """The first body each ray hits (its name; ``ignore``\'s body is looked through)."""
         out = []
-        for hit in self.client.rayTestBatch(starts, ends):
+        for start, end, hit in zip(starts, ends, self.client.rayTestBatch(starts, ends)):
+            for _ in range(3):
+                if hit[0] < 0 or ignore is None or self.info[hit[0]].name != ignore:
+                    break
+                f = hit[2] + 1e-3
+                start = [a + (b - a) * f for a, b in zip(start, end)]
+                hit = self.client.rayTest(start, end)[0]
             out.append(self.info[hit[0]].name if hit[0] >= 0 else None)
         return out
 

@@ -78,3 +78,18 @@ def test_offset_check_names_the_bad_line(tmp_path: Path) -> None:
     bad.write_bytes(b"  licence header\n00000017 03 n 01 entity 0 000 | gloss\n00000099 x\n")
     with pytest.raises(WordNetDataError, match="line 3"):
         check_offsets(bad)
+
+
+def test_lookup_synsets_tries_wordnet_spellings(wordnet) -> None:
+    from app.kb.wordnet import lookup_synsets
+
+    def names(word: str) -> list[str]:
+        return [s.name() for s in lookup_synsets(word, "n", wordnet)]
+
+    assert names("placemat") == ["place_mat.n.01"]
+    assert names("placemats") == ["place_mat.n.01"]
+    assert names("frying pan") == ["frying_pan.n.01"]
+    assert names("frying-pan") == ["frying_pan.n.01"]
+    assert names("dishrack") == ["dish_rack.n.01"]
+    assert "cup.n.01" in names("cups")
+    assert names("xyzzy") == [] and names("  ") == []

@@ -4,9 +4,9 @@ from __future__ import annotations
 import pytest
 
 from app.importer.types import ActionInstance, FormalHowTo, ObjectInstance, Quant, SpatialRelation, Word
-from app.planlib import (Achieve, Contains, Detect, Fill, GenerationError, Goal, IsOpen, Loc, LocationDesig,
-                         Missing, Navigate, Not, ObjectInHand, Perform, PickUp, Pour, Primitive, PutDown, Stir,
-                         SwitchedOn, TurnOn, Wait, plan_from_howto)
+from app.planlib import (Achieve, Contains, Detect, Fill, GenerationError, IsOpen, Loc, LocationDesig, Missing,
+                         Navigate, Not, ObjectInHand, Perform, Pour, Primitive, Stir, SwitchedOn, TurnOn, Wait,
+                         plan_from_howto)
 
 EXPECTED = [
     ("placemat1", "in front of the chair"),
@@ -126,3 +126,21 @@ def test_bad_input_is_refused_clearly():
         plan_from_howto({"title": "x"})  # type: ignore[arg-type]
     with pytest.raises(GenerationError, match="no task concept"):
         plan_from_howto(FormalHowTo("Untitled", ""))
+
+
+def test_every_action_concept_of_the_gold_corpus_becomes_a_goal():
+    import json
+
+    from tests.conftest import shared_path
+    gold = shared_path("data", "howtos", "comp_ehow", "gold.jsonl")
+    concepts = sorted({i["action"] for line in gold.read_text().splitlines()
+                       for i in json.loads(line)["instructions"] if i.get("action")})
+    thing = _obj("thing1", "Artifact", "thing")
+    howto = FormalHowTo("all", "Task", actions=tuple(_act(f"a{i}", c, object_acted_on=(thing,))
+                                                     for i, c in enumerate(concepts)))
+    plan = plan_from_howto(howto)
+    assert len(plan.root.body.nodes) == len(concepts)
+    gaps = sorted(g.goal.action.type for g in plan.root.body.nodes if "no-method" in g.tags)
+    assert gaps == ["Cleaning", "CuttingInPieces", "FollowingInstructions", "PullingAnObject", "PushingAnObject",
+                    "Tasting", "UsingAnObject"]
+    assert all(g.body is not None for g in plan.root.body.nodes if "no-method" not in g.tags)

@@ -82,3 +82,17 @@ def test_bad_seat_assignments_are_refused(seats, message):
 def test_missing_storage_is_refused():
     with pytest.raises(LibraryError, match="no storage designator for drawer"):
         default_table_setting_plan([("Anna", "Seat1")], storage={"cupboard": an_object("Cupboard")})
+
+
+def test_failure_handlers_name_designators_that_exist_in_their_body():
+    from app.planlib import WithFailureHandling
+    from app.planlib.designators import Designator, iter_values
+    plan = default_table_setting_plan([("Anna", "Seat1"), ("Bert", "Seat2")])
+    handlers = plan.find_type(WithFailureHandling)
+    assert handlers
+    for h in handlers:
+        refs = set()
+        for node in plan.nodes():
+            if isinstance(node, Primitive) and h in plan.ancestors(node.id):
+                refs |= {d.ref for d in iter_values(node.action_designator()) if isinstance(d, Designator)}
+        assert set(h.advance) <= refs, (h.id, h.advance)

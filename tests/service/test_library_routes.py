@@ -39,7 +39,7 @@ def test_stored_plan_json_round_trips_exactly(migrated_url):
     assert stored.plan_json == to_json(plan)
 
 
-@pytest.mark.parametrize("fmt,needle", [("json", '"task"'), ("sexpr", "(achieve"), ("bt", "Sequence"),
+@pytest.mark.parametrize("fmt,needle", [("json", '"task"'), ("sexpr", "(achieve"), ("bt", "--> navigate"),
                                         ("virtualhome", "[Grab] <")])
 def test_export_formats(client, service_env, fmt, needle):
     (plan_id, _), _ = _store_default_plan(service_env.database_url)

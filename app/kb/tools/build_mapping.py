@@ -110,6 +110,9 @@ class MappingBuilder:
             synset = self._synset(name, f"curated line {number}")
             if synset is None:
                 continue
+            if synset.name() != name:  # NLTK resolves a lemma.pos.nn it does not know by lemma
+                self.errors.append(f"curated line {number}: {name} is really {synset.name()}")
+                continue
             domain = self._domain(concepts[0]) if synset.pos() == "n" else None
             if domain and not _closure(synset) & domain:
                 self.notes.append(f"curated line {number}: {name} ({synset.definition()}) is outside "

@@ -88,6 +88,24 @@ classes:
   Tablet-Pellet: {parents: [SolidTangibleThing], label: "tablet, small compressed cake"}
   Faucet-Kitchen: [Tap-FlowControlDevice]
 
+  # --- the rest of the home (so how-tos beyond the kitchen still map) -----------------------
+  Clothing: {parents: [TextileArtifact], label: "clothing, garment"}
+  Blanket: [TextileArtifact]
+  Pillow: [TextileArtifact]
+  BedLinen: {parents: [TextileArtifact], label: "bed linen, sheets"}
+  Carpet: [FloorMat]
+  PlumbingFixture: {parents: [Artifact], label: "plumbing fixture"}
+  Toilet: [PlumbingFixture]
+  Shower: [PlumbingFixture]
+  Computer: [ElectricalDevice]
+  RemoteControl: {parents: [ElectricalDevice], label: "remote control"}
+  Radio-Receiver: {parents: [ElectricalDevice], label: "radio"}
+  HairDryer: {parents: [ElectricalHouseholdAppliance], label: "hair dryer"}
+  CoffeeFilter: {parents: [FoodOrDrinkPreparationDevice], label: "coffee filter"}
+  Newspaper: [Paper-IBO]
+  Window-Household: {parents: [PortalCovering], label: "window"}
+  Key-Lock: {parents: [HandTool], label: "key"}
+
   # --- foods and drinks ----------------------------------------------------------------------
   Fruit: {parents: [EdibleFruit], label: "fruit"}
   Apple: [EdibleFruit]
@@ -305,10 +323,11 @@ household_roots:
   HouseholdObject: [FurniturePiece, FoodOrDrinkOrIngredient, Container, PhysicalDevice,
                     PersonalProduct, StationeryProduct, TextileArtifact, CommunicationDevice,
                     HolderGripper, Tablet-Pellet, Garbage, Content, Vapor, IceCube, Ice,
-                    Water, GaseousTangibleThing, LiquidTangibleThing, Granular]
+                    Water, GaseousTangibleThing, LiquidTangibleThing, Granular, PlumbingFixture,
+                    HardCopyInformationBearingObject, PortalCovering, Bathtub]
   HouseholdRegion: [SurfaceRegion-Tangible, Cavity, Line-Mark, Portion, PhysicalPartOfObject,
                     RoomInAConstruction, Place-Setting, Seat-Place, Location-Household,
-                    DiningArea, Surface-Household, Direction]
+                    DiningArea, Surface-Household, Direction, WallOfAConstruction]
   HouseholdQuantity: [Amount-Quantity, Size, Temperature, HeatLevel, Heat, Flame, Dirtiness,
                       Taste-Preference, DeviceState, ContainerState]
   HouseholdAction: [PurposefulAction, IntrinsicStateChangeEvent, TemperatureChangingProcess,
@@ -729,3 +748,14 @@ physical:
   CandyBar: [0.12, 0.03, 0.02, 0.05, box]
   Cracker-FoodItem: [0.06, 0.06, 0.005, 0.005, box]
   IceCream: [0.15, 0.10, 0.10, 0.5, box]
+  # the rest of the home
+  Blanket: [0.40, 0.30, 0.10, 1.5, box]
+  Pillow: [0.60, 0.40, 0.12, 0.6, box]
+  Computer: [0.33, 0.23, 0.02, 1.5, box]
+  RemoteControl: [0.18, 0.05, 0.02, 0.1, box]
+  BookCopy: [0.23, 0.15, 0.03, 0.5, box]
+  Newspaper: [0.30, 0.25, 0.01, 0.2, box]
+  CellularTelephone: [0.15, 0.07, 0.008, 0.18, box]
+  Lightbulb: [0.06, 0.06, 0.11, 0.03, sphere]
+  HairDryer: [0.25, 0.09, 0.22, 0.6, box]
+  Toilet: [0.70, 0.40, 0.75, 30.0, box]

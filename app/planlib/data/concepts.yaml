@@ -11,6 +11,7 @@
 #   method: the goal method (data/methods.yaml names) when not the default for the goal
 #   action: the action type of a `perform` goal
 #   needs_object: false when a `perform` action has no object (waiting)
+#   goal: none marks a concept the library knowingly has no method for (its superclass would be wrong)
 # Concepts not listed are looked up through their ontology superclasses (app.kb), else they become
 # a Perform goal without a method, tagged "no-method": an explicit gap, never a guess.
 PuttingSomethingSomewhere: {goal: place}
@@ -46,3 +47,4 @@ Boiling:                   {goal: perform, action: waiting}
 BoilingFood:               {goal: perform, action: waiting}
 Steeping:                  {goal: perform, action: waiting}
 LeavingAsIs:               {goal: perform, action: waiting, needs_object: false}
+Cleaning:                  {goal: none}               # kb: a RemovingSomething, but not a pick-up

@@ -22,7 +22,7 @@ from app.planlib.tree import Plan
 from app.planlib.vocab import camel_words, load_data
 
 #: a line of VirtualHome script
-LINE = re.compile(r"^\[(?P<action>[A-Za-z]+)\](?P<args>(?: <[a-z0-9_]+> \(\d+\)){0,2})$")
+LINE = re.compile(r"^\[(?P<action>[A-Za-z]+)\](?P<args>(?: <[a-z0-9_-]+> \(\d+\)){0,2})$")
 
 
 @dataclass(frozen=True)
@@ -39,7 +39,7 @@ def parse_line(line: str) -> tuple[str, tuple[tuple[str, int], ...]]:
     m = LINE.match(line)
     if m is None:
         raise ExportError(f"not a VirtualHome script line: {line!r}")
-    args = tuple((o, int(n)) for o, n in re.findall(r"<([a-z0-9_]+)> \((\d+)\)", m.group("args")))
+    args = tuple((o, int(n)) for o, n in re.findall(r"<([a-z0-9_-]+)> \((\d+)\)", m.group("args")))
     return m.group("action"), args
 
 

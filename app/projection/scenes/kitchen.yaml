@@ -31,7 +31,7 @@ furniture:
   - {id: sink, class: Sink, kind: block, center: [2.55, 5.7], size: [0.8, 0.6, 0.9]}
   - {id: stove, class: CookingRange, kind: block, center: [3.3, 5.7], size: [0.7, 0.6, 0.9], device: true}
   - {id: cupboard, class: Cupboard, kind: cupboard, center: [4.15, 5.75], size: [0.9, 0.5, 1.3],
-     shelves: [0.45, 0.85], door: {hinge: west}}
+     shelves: [0.45, 0.85], door: {hinge: east}}
   - {id: refrigerator, class: Refrigerator, kind: block, center: [5.05, 5.67], size: [0.7, 0.65, 1.8],
      device: true}
   - {id: kitchen-table, class: KitchenTable, kind: table, center: [2.4, 2.6], size: [1.2, 0.8, 0.75]}
