@@ -104,8 +104,11 @@ def run(as_json: bool = False) -> dict:
         for label, respect in (("lw_ess", False), ("samplesearch_ess", True)):
             try:
                 row[label] = round(sample_marginals(net, ids, 5000, 0, respect)[1], 1)
-            except ProbcogError:
+            except ProbcogError as exc:  # LW: every sample weighs 0; SampleSearch: provably no seating
                 row[label] = 0.0
+                row.setdefault("note", "unsatisfiable" if respect else "all likelihood-weighting samples weigh 0")
+                if respect:
+                    row["note"] = f"unsatisfiable: {exc}"
         collapse.append(row)
     out["ess_of_5000_samples"] = collapse
     if not as_json:
@@ -125,5 +128,6 @@ def _print(out: dict) -> None:
     print(f"6 persons on 4 seats: {out['six_on_four']}")
     print(f"6 persons on 6 seats: {out['six_on_six']}")
     for row in out["ess_of_5000_samples"]:
-        print(f"  {row['persons']} persons / {row['seats']} seats: ESS likelihood weighting {row['lw_ess']}, "
-              f"SampleSearch {row['samplesearch_ess']}")
+        note = f" ({row['note']})" if "note" in row else ""
+        print(f"  {row['persons']} persons / {row['seats']} seats: ESS of 5000 samples: likelihood weighting "
+              f"{row['lw_ess']}, SampleSearch {row['samplesearch_ess']}{note}")

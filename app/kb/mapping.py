@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from app.kb.disambiguation_data import disambiguation_stats  # noqa: F401 - re-exported for the importer
 from app.kb.errors import KBError, OntologyDataError
 from app.kb.ontology import Ontology, load_ontology
 
@@ -144,6 +145,3 @@ def concept_for_synset(name: str) -> str | None:
 
 def synsets_for_concept(concept: str) -> tuple[str, ...]:
     return load_mapping().synsets_for_concept(concept)
-
-
-from app.kb.disambiguation_data import disambiguation_stats  # noqa: E402,F401 - re-exported for the importer

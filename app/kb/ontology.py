@@ -13,7 +13,6 @@ object class without its own size takes the size of its nearest superclass that 
 from __future__ import annotations
 
 import functools
-from collections import deque
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from importlib import resources

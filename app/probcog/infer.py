@@ -56,6 +56,28 @@ def _fill(adj: dict[int, set[int]], v: int) -> int:
     return sum(1 for k, a in enumerate(nb) for b in nb[k + 1:] if b not in adj[a])
 
 
+def _absorb_unary(factors: list[tuple[list[int], np.ndarray]]):
+    """Multiply each one-variable factor (a prior reduced by the evidence) into a larger factor over
+    the same variable: the product is unchanged and elimination has half the factors to handle."""
+    out = [(list(s), t) for s, t in factors if len(s) != 1]
+    home = {}
+    for k, (scope, _) in enumerate(out):
+        for v in scope:
+            home.setdefault(v, k)
+    for scope, table in factors:
+        if len(scope) != 1:
+            continue
+        k = home.get(scope[0])
+        if k is None:
+            out.append((list(scope), table))
+            home[scope[0]] = len(out) - 1
+            continue
+        target_scope, target = out[k]
+        shape = [len(table) if v == scope[0] else 1 for v in target_scope]
+        out[k] = (target_scope, target * table.reshape(shape))
+    return out
+
+
 def _pgmpy():
     """pgmpy's classes, imported lazily (about 2 s) and without its deprecation chatter."""
     with warnings.catch_warnings():
@@ -72,12 +94,10 @@ class _Prepared:
         self.variables = comp.variables
         cards = {v: len(net.nodes[v].values) for v in comp.variables}
         keep = set(comp.variables)
-        self.factors, scopes = [], []
-        for f in comp.factors:
-            scope, table = reduced_factor(net, f, keep)
-            scopes.append(scope)
-            self.factors.append(DiscreteFactor([str(v) for v in scope], list(table.shape),
-                                               np.ascontiguousarray(table).ravel()))
+        reduced = _absorb_unary([reduced_factor(net, f, keep) for f in comp.factors])
+        scopes = [scope for scope, _ in reduced]
+        self.factors = [DiscreteFactor([str(v) for v in scope], list(table.shape),
+                                       np.ascontiguousarray(table).ravel()) for scope, table in reduced]
         self.order, self.width = elimination_order(scopes, comp.variables, cards)
         self.ve = None
         if self.width <= MAX_WIDTH_BITS:

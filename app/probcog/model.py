@@ -118,8 +118,20 @@ class Model:
     def aggregator_for(self, predicate: str) -> Aggregator | None:
         return next((a for a in self.aggregators if a.child.predicate == predicate), None)
 
+    @cached_property
+    def _types_cache(self) -> dict[int, tuple]:
+        return {}
+
     def variable_types(self, fragment: Fragment | Aggregator) -> dict[str, str]:
         """The type of every logical variable of a fragment, from the argument positions it fills."""
+        hit = self._types_cache.get(id(fragment))
+        if hit is not None and hit[0] is fragment:
+            return hit[1]
+        types = self._variable_types(fragment)
+        self._types_cache[id(fragment)] = (fragment, types)
+        return types
+
+    def _variable_types(self, fragment: Fragment | Aggregator) -> dict[str, str]:
         atoms = [fragment.child] + ([fragment.parent] if isinstance(fragment, Aggregator)
                                     else [p for p in fragment.parents if isinstance(p, Atom)])
         types: dict[str, str] = {}

@@ -6,7 +6,7 @@
 base:
   forward_speed:   {value: 0.55, unit: m/s,    source: "PR2 pr2_navigation_config/move_base/dwa_local_planner.yaml max_vel_x (DESIGN.md facts)"}
   sideways_speed:  {value: 0.10, unit: m/s,    source: "PR2 dwa_local_planner.yaml max_vel_y (DESIGN.md facts)"}
-  backward_speed:  {value: 0.10, unit: m/s,    source: "assumption: backing out as slowly as the PR2 moves sideways (max_vel_y, DESIGN.md facts)"}
+  backward_speed:  {value: 0.10, unit: m/s,    source: "assumption: backing / side-stepping out of a tight spot at the PR2's sideways limit (max_vel_y, DESIGN.md facts)"}
   rotation_speed:  {value: 1.0,  unit: rad/s,  source: "PR2 dwa_local_planner.yaml max_rot_vel (DESIGN.md facts)"}
   acceleration:    {value: 2.5,  unit: m/s2,   source: "PR2 dwa_local_planner.yaml acc_lim_x (DESIGN.md facts)"}
   rotation_accel:  {value: 3.2,  unit: rad/s2, source: "PR2 dwa_local_planner.yaml acc_lim_theta (DESIGN.md facts)"}

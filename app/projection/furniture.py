@@ -155,3 +155,23 @@ def surfaces(f: FurnitureSpec) -> list[Surface]:
                         f.drawer_bottom, f.drawer_bottom + f.drawer_height, container=f.id,
                         moves_with_drawer=True)]
     return []
+
+
+def handle_point(f: FurnitureSpec, is_open: bool) -> tuple[float, float, float]:
+    """Where the robot grasps to open or close: the drawer's front, the door's free edge, or the
+    front centre of a device (its door, knob or switch)."""
+    w, d, h = f.size
+    if f.kind == "drawer":
+        z = f.drawer_bottom + f.drawer_height / 2
+        x, y = to_world(f, 0.0, -d / 2 - 0.03 - (f.drawer_travel if is_open else 0.0))
+        return x, y, z
+    z = min(h * 0.6, 1.0)
+    if f.kind == "cupboard":
+        sign = 1.0 if f.door_hinge == "west" else -1.0      # the free edge is opposite the hinge
+        if is_open:
+            x, y = to_world(f, -sign * w / 2, -d / 2 - PANEL - w + 0.05)
+        else:
+            x, y = to_world(f, sign * (w / 2 - 0.05), -d / 2 - 0.03)
+        return x, y, z
+    x, y = to_world(f, 0.0, -d / 2 - 0.03)
+    return x, y, z

@@ -11,7 +11,7 @@ from functools import lru_cache
 
 from app.projection import furniture as fz
 from app.projection.belief import BeliefState
-from app.projection.navmap import footprint_free
+from app.projection.navmap import CLEARANCE, clearance, footprint_free
 from app.projection.placement import BasePose
 from app.projection.robot import RobotModel
 from app.projection.shapes2d import Rect
@@ -20,6 +20,7 @@ REACH_RADII = (0.5, 0.6, 0.7, 0.75, 0.8)
 SEE_RADII = (0.8, 1.0, 1.3, 1.6)
 ANGLE_OFFSETS = (0.0, 0.3, -0.3, 0.6, -0.6, 1.0, -1.0)
 MAX_POSES = 10
+DOCK = 0.5          # m of straight final approach (see pm_navigation._dock)
 
 
 def unit(a: float) -> tuple[float, float]:
@@ -116,12 +117,27 @@ def base_poses(belief: BeliefState, robot: RobotModel, point: tuple[float, float
     obstacles = belief.obstacles() + moving_obstacles(belief, around)
     dirs = tuple(approach_directions(belief, around, point[0], point[1]))
     key = tuple(round(v, 3) for v in point)
-    return _poses(robot, key, dirs, obstacles, belief.spec.bounds, purpose)
+    poses = _poses(robot, key, dirs, obstacles, belief.spec.bounds, purpose)
+    here = belief.robot_pose
+    if _serves(robot, here, point, purpose) \
+            and footprint_free(Rect(here[0], here[1], robot.half, robot.half, here[2]), obstacles, 0.0):
+        return (BasePose(*here),) + tuple(p for p in poses if p.as_tuple() != tuple(here))
+    return poses
+
+
+def _serves(robot: RobotModel, pose, point, purpose: str) -> bool:
+    """Whether the robot can already reach (or see) ``point`` from ``pose``."""
+    if purpose == "reach":
+        return any(robot.can_reach(pose, a, point) for a in ("left", "right"))
+    x, y, yaw = pose
+    dist = math.dist((x, y), point[:2])
+    bearing = (math.atan2(point[1] - y, point[0] - x) - yaw + math.pi) % (2 * math.pi) - math.pi
+    return SEE_RADII[0] * 0.5 <= dist <= SEE_RADII[-1] and abs(bearing) < robot.camera_fov / 2 * 0.8
 
 
 @lru_cache(maxsize=8192)
 def _poses(robot: RobotModel, point, dirs, obstacles, bounds, purpose) -> tuple[BasePose, ...]:
-    out: list[BasePose] = []
+    out: list[tuple[bool, int, BasePose]] = []
     x0, y0, x1, y1 = bounds
     radii = REACH_RADII if purpose == "reach" else SEE_RADII
     for d in dirs:
@@ -140,8 +156,11 @@ def _poses(robot: RobotModel, point, dirs, obstacles, bounds, purpose) -> tuple[
                                                            for a in ("left", "right")))), None)
                 if yaw is None:
                     continue
-                out.append(BasePose(round(x, 4), round(y, 4), round(yaw, 4)))
+                # best: a pose the base can drive straight into from a point where it may turn
+                px, py = x - DOCK * math.cos(yaw), y - DOCK * math.sin(yaw)
+                dock_ok = clearance(obstacles, px, py) >= robot.radius + CLEARANCE
+                out.append((not dock_ok, len(out), BasePose(round(x, 4), round(y, 4), round(yaw, 4))))
                 break                      # the nearest radius in this direction is enough
-            if len(out) >= MAX_POSES:
-                return tuple(out)
-    return tuple(out)
+            if len(out) >= 2 * MAX_POSES:
+                break
+    return tuple(p for _, _, p in sorted(out)[:MAX_POSES])

@@ -324,10 +324,7 @@ def _target_points(reg, value, belief: BeliefState) -> Iterator[tuple[tuple[floa
 def handle_point_belief(belief: BeliefState, fid: str) -> tuple[float, float, float]:
     from app.projection import furniture as fz
 
-    f = belief.furniture[fid]
-    z = f.drawer_bottom + f.drawer_height / 2 if f.kind == "drawer" else min(f.size[2] * 0.6, 1.0)
-    x, y = fz.to_world(f, 0.0, -f.size[1] / 2 - 0.03)
-    return x, y, z
+    return fz.handle_point(belief.furniture[fid], belief.open.get(fid, False))
 
 
 def _furniture_under(belief: BeliefState, eid: str) -> str | None:

@@ -17,7 +17,7 @@ from app.projection.shapes2d import Rect, intersects
 
 RESOLUTION = 0.1
 CLEARANCE = 0.02      # beyond the inscribed radius the planner keeps from believed obstacles
-SOFT = 0.75           # m from obstacles within which a cell costs extra (a costmap's inflation)
+SOFT = 0.9            # m from obstacles within which a cell costs extra (assumption, like a costmap inflation)
 SOFT_WEIGHT = 4.0     # extra cost per cell step per metre inside SOFT
 SQRT2 = math.sqrt(2.0)
 
@@ -74,11 +74,13 @@ class Grid:
         """Every cell on the segment is free (and, with ``keep_soft``, no nearer to obstacles than
         the segment's ends or :data:`SOFT`, so shortcuts do not undo the soft inflation)."""
         n = max(2, int(math.dist(a, b) / (RESOLUTION * 0.5)) + 1)
-        floor = min(SOFT, self.dist[self.cell(*a)], self.dist[self.cell(*b)]) - 0.05 if keep_soft else -math.inf
+        da, db = self.dist[self.cell(*a)], self.dist[self.cell(*b)]
         for k in range(n + 1):
             t = k / n
             i, j = self.cell(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
-            if not self.is_free(i, j) or self.dist[i, j] < floor:
+            if not self.is_free(i, j):
+                return False
+            if keep_soft and self.dist[i, j] < min(SOFT, (1 - t) * da + t * db) - 0.05:
                 return False
         return True
 

@@ -41,10 +41,7 @@ def _free_reaching_arm(sim: Sim, target, what: str) -> str:
 
 
 def handle_point(sim: Sim, fid: str) -> tuple[float, float, float]:
-    f = sim.belief.furniture[fid]
-    z = f.drawer_bottom + f.drawer_height / 2 if f.kind == "drawer" else min(f.size[2] * 0.6, 1.0)
-    x, y = fz.to_world(f, 0.0, -f.size[1] / 2 - 0.03)
-    return x, y, z
+    return fz.handle_point(sim.belief.furniture[fid], sim.is_open.get(fid, False))
 
 
 def set_open(sim: Sim, fid: str, want: bool, task: str | None, t0: float) -> float:

@@ -13,7 +13,8 @@ import math
 import numpy as np
 
 from app.projection import failures as F
-from app.projection.navmap import CLEARANCE, clearance, grid_for, plan_path
+from app.projection.navmap import CLEARANCE, clearance, footprint_free, grid_for, plan_path
+from app.projection.shapes2d import Rect
 from app.projection.robot import profile_position, profile_time
 from app.projection.sim import Sim
 
@@ -28,19 +29,20 @@ def wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def motion(start, waypoints, goal_yaw, d, backup: float = 0.0) -> list[tuple[float, float, float, float]]:
-    """Timed samples (t, x, y, yaw): back up ``backup`` m, then rotate-drive-...-rotate."""
+def motion(start, waypoints, goal_yaw, d, escape=(0.0, 0.0)) -> list[tuple[float, float, float, float]]:
+    """Timed samples (t, x, y, yaw): an ``escape`` move (dx, dy) first, then rotate-drive-...-rotate."""
     x, y, yaw = start
     t = 0.0
     out = [(0.0, x, y, yaw)]
-    if backup > 0:
-        dur = profile_time(backup, d.backward_speed, d.acceleration)
-        n = max(1, int(backup / STEP) + 1)
+    dist = math.hypot(*escape)
+    if dist > 0:
+        dur = profile_time(dist, d.backward_speed, d.acceleration)
+        n = max(1, int(dist / STEP) + 1)
         for k in range(1, n + 1):
             tk = dur * k / n
-            s = profile_position(tk, backup, d.backward_speed, d.acceleration)
-            out.append((tk, x - s * math.cos(yaw), y - s * math.sin(yaw), yaw))
-        x, y = x - backup * math.cos(yaw), y - backup * math.sin(yaw)
+            s = profile_position(tk, dist, d.backward_speed, d.acceleration) / dist
+            out.append((tk, x + s * escape[0], y + s * escape[1], yaw))
+        x, y = x + escape[0], y + escape[1]
         t = dur
         start = (x, y, yaw)
         waypoints = [(x, y)] + list(waypoints[1:])
@@ -81,29 +83,35 @@ def motion(start, waypoints, goal_yaw, d, backup: float = 0.0) -> list[tuple[flo
     return out
 
 
-def _backup(sim: Sim, path) -> float:
-    """How far to back out first so that turning on the spot sweeps nothing believed."""
+def _escape(sim: Sim, path) -> tuple[float, float]:
+    """A short holonomic move (back, back-sideways, sideways) that gives the base room to turn."""
     obstacles = sim.belief.obstacles()
     x, y, yaw = sim.pose
     need = sim.robot.radius + CLEARANCE
     if len(path) < 2 or clearance(obstacles, x, y) >= need:
-        return 0.0
+        return 0.0, 0.0
     heading = math.atan2(path[1][1] - y, path[1][0] - x)
     if abs(wrap(heading - yaw)) < 0.3:
-        return 0.0
-    for back in (0.15, 0.25, 0.35, 0.5, 0.7, 0.9):
-        if clearance(obstacles, x - back * math.cos(yaw), y - back * math.sin(yaw)) >= need:
-            return back
-    return 0.0
+        return 0.0, 0.0
+    h = sim.robot.half
+    for dist in (0.15, 0.3, 0.45, 0.6, 0.8):
+        for rel in (math.pi, math.pi - 0.5, math.pi + 0.5, math.pi - 1.0, math.pi + 1.0,
+                    math.pi / 2, -math.pi / 2):
+            dx, dy = dist * math.cos(yaw + rel), dist * math.sin(yaw + rel)
+            if clearance(obstacles, x + dx, y + dy) >= need and all(
+                    footprint_free(Rect(x + dx * f, y + dy * f, h, h, yaw), obstacles, 0.0) for f in (0.5, 1.0)):
+                return dx, dy
+    return 0.0, 0.0
 
 
-def _dock(grid, path, goal) -> list:
-    """End with a straight drive along the goal heading, so the base turns away from furniture."""
+def _dock(grid, path, goal, tight: bool) -> list:
+    """End with a straight drive along the goal heading, so the base turns away from furniture
+    (``tight``: turning at the goal itself would sweep a believed obstacle)."""
     if len(path) < 2:
         return path
     for back in (0.5, 0.35, 0.2):
         pre = (goal[0] - back * math.cos(goal[2]), goal[1] - back * math.sin(goal[2]))
-        if math.dist(path[-2], goal[:2]) <= back + 1e-6:
+        if math.dist(path[-2], goal[:2]) <= back + 1e-6 and not tight:
             break
         if grid.is_free(*grid.cell(*pre)) and grid.line_free(path[-2], pre):
             return path[:-1] + [pre, path[-1]]
@@ -126,14 +134,18 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     d = sim.robot.durations
     carried = sim.held_objects()
     sim.rec.expect(task, ["LocChange(robot)"] + [f"LocChange({o})" for o in carried])
-    grid = grid_for(sim.spec.bounds, sim.belief.obstacles(), sim.robot.half + CLEARANCE)
+    # plan with the circumscribed radius: turning at any waypoint then sweeps nothing believed
+    grid = grid_for(sim.spec.bounds, sim.belief.obstacles(), sim.robot.radius + CLEARANCE)
+    if math.dist(sim.pose[:2], goal[:2]) < 0.01 and abs(wrap(sim.pose[2] - goal[2])) < 0.02:
+        return t0                                     # already there
     path = plan_path(grid, (sim.pose[0], sim.pose[1]), (goal[0], goal[1]))
     if path is None:
         raise F.NoPath(f"no path on the belief map from ({sim.pose[0]:.2f}, {sim.pose[1]:.2f}) "
                        f"to ({goal[0]:.2f}, {goal[1]:.2f})", t0 + d.goal_overhead)
-    path = _dock(grid, path, goal)
-    backup = _backup(sim, path)
-    samples = motion(sim.pose, path, goal[2], d, backup)
+    tight = clearance(sim.belief.obstacles(), goal[0], goal[1]) < sim.robot.radius + CLEARANCE
+    path = _dock(grid, path, goal, tight)
+    escape = _escape(sim, path)
+    samples = motion(sim.pose, path, goal[2], d, escape)
     t_start = t0 + d.goal_overhead
     if len(samples) <= 1:
         return t_start
