@@ -137,6 +137,15 @@ def bench_probcog(as_json: bool = typer.Option(False, "--json", help="print one 
 # --- bench -------------------------------------------------------------------------------
 
 
+@bench_app.command("projection")
+def bench_projection(as_json: bool = typer.Option(False, "--json", help="print one JSON object")) -> None:
+    """Projection speed: the default table-setting plan (4 persons, both tables), x real time."""
+    from app.bench.projection import run
+    result = run(as_json=as_json)
+    if as_json:
+        _print_json(result)
+
+
 @bench_app.command("api")
 def bench_api(as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
               plans: int = typer.Option(10_000, min=1), requests: int = typer.Option(6000, min=1),

@@ -86,4 +86,4 @@ class Lexicon:
             return True
         if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
             return True
-        return prep in ("at", "on", "during") and "noun.time" in names
+        return prep in ("at", "on", "during", "for") and "noun.time" in names

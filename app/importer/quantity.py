@@ -80,14 +80,14 @@ def glued(tok: Token) -> Quant | None:
     return None
 
 
-def count_of(noun: Token) -> tuple[float, float | None] | None:
+def count_of(noun: Token, allow_article: bool = False) -> tuple[float, float | None] | None:
     """The number (or range) modifying a noun: "3 tea bags", "1 to 2 teaspoons", "3 or 4", "10-15"."""
     for child in noun.children:
         if child.dep_ not in ("nummod", "quantmod", "det", "amod", "compound") or child.i > noun.i:
             continue
         if m := _RANGE.match(child.lower_):
             return float(m.group(1)), float(m.group(2))
-        value = number_value(child, allow_article=child.dep_ == "det" and unit_of(noun) is not None)
+        value = number_value(child, allow_article=allow_article and child.dep_ == "det")
         if value is None:
             continue
         lower = [number_value(q) for q in child.children if q.dep_ == "quantmod" and q.i < child.i]

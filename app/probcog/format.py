@@ -43,6 +43,12 @@ class _Map(dict):
 
 
 class _Loader(yaml.SafeLoader):
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):  # aliases can blow a small file up exponentially
+            mark = self.peek_event().start_mark
+            raise yaml.YAMLError(f"YAML aliases are not allowed in a model (line {mark.line + 1})")
+        return super().compose_node(parent, index)
+
     def construct_mapping(self, node, deep=False):
         out = _Map(super().construct_mapping(node, deep=True))
         out.line = node.start_mark.line + 1
@@ -77,7 +83,7 @@ def loads_model(text: str, path: str | Path = "<model>") -> Model:
         data = yaml.load(text, Loader=_Loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
-        raise ModelSyntaxError(f"YAML: {getattr(exc, 'problem', exc)}", path,
+        raise ModelSyntaxError(f"YAML: {getattr(exc, 'problem', None) or exc}", path,
                                mark.line + 1 if mark else None) from None
     if not isinstance(data, dict):
         raise ModelSyntaxError("a model file is a YAML mapping", path, 1)

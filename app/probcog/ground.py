@@ -14,7 +14,7 @@ from itertools import product
 
 import numpy as np
 
-from app.probcog.database import Database, GroundAtom
+from app.probcog.database import Database
 from app.probcog.errors import DatabaseError, ModelError, UnsatisfiableEvidenceError
 from app.probcog.logic import free_variables, ground_atoms, simplify, truth_table, variable_types
 from app.probcog.model import BOOL_VALUES, Atom, Fragment, Model
@@ -49,9 +49,6 @@ class GroundNetwork:
         self.index[node.name] = len(self.nodes)
         self.nodes.append(node)
         return len(self.nodes) - 1
-
-    def id_of(self, name: str) -> int:
-        return self.index[name]
 
     def ancestors(self, ids) -> set[int]:
         seen, stack = set(), list(ids)
@@ -102,7 +99,6 @@ def ground(model: Model, evidence: Database, extra_atoms=()) -> GroundNetwork:
         if not pred.logical:
             ev[atom_name(a.predicate, a.args)] = a.value
     logical = {a.key: a.value for a in evidence.atoms if model.predicate(a.predicate).logical}
-    pending: list[tuple[int, list, Fragment | None, dict]] = []
     for pred in model.predicates:
         if pred.logical:
             continue
@@ -117,6 +113,12 @@ def ground(model: Model, evidence: Database, extra_atoms=()) -> GroundNetwork:
     _add_constraints(net, model, logical)
     _finish(net)
     return net
+
+
+def precondition_types(model: Model, frag: Fragment) -> dict[str, str]:
+    """Types of the fragment's variables and of those the precondition quantifies."""
+    inner = variable_types(frag.precondition, lambda p: model.predicate(p).arg_types)
+    return {**inner, **model.variable_types(frag)}
 
 
 def _known_logical(model: Model, logical: dict):
@@ -145,7 +147,7 @@ def _attach(net: GroundNetwork, model: Model, i: int, logical: dict, tables: dic
     for frag in model.fragments_for(pred):
         binding = dict(zip(frag.child.args, args))
         if frag.precondition is not None:
-            types = model.variable_types(frag)
+            types = precondition_types(model, frag)
             holds = simplify(frag.precondition, binding, lambda v: net.constants[types[v]],
                              _known_logical(model, logical))
             if holds is not True:
@@ -203,6 +205,10 @@ def _add_constraints(net: GroundNetwork, model: Model, logical: dict) -> None:
         types = variable_types(c.formula, lambda p: model.predicate(p).arg_types)
         free = free_variables(c.formula)
         domain = lambda v: net.constants[types[v]]  # noqa: E731
+        count = int(np.prod([len(domain(v)) for v in free]))
+        if count > MAX_GROUND_ATOMS:
+            raise ModelError(f"the constraint '{c.text}' has {count} groundings (limit {MAX_GROUND_ATOMS}): "
+                             "too many constants")
         for consts in product(*(domain(v) for v in free)):
             binding = dict(zip(free, consts))
             g = simplify(c.formula, binding, domain, known)
@@ -256,12 +262,7 @@ class Component:
     """Unobserved nodes connected through the evidence-reduced factors, and those factors."""
     variables: list[int]  # topological order
     factors: list[int]  # node ids whose CPT touches ``variables``
-
-    @property
-    def has_constraints(self) -> bool:
-        return self._constraints
-
-    _constraints: bool = False
+    has_constraints: bool = False
 
 
 def relevant(net: GroundNetwork, query_ids) -> set[int]:
@@ -296,16 +297,9 @@ def components(net: GroundNetwork, keep: set[int]) -> list[Component]:
         if scope:
             comp = groups[find(scope[0])]
             comp.factors.append(i)
-            comp._constraints |= net.nodes[i].kind == "constraint"
+            comp.has_constraints |= net.nodes[i].kind == "constraint"
     return list(groups.values())
 
 
-def evidence_atoms(atoms: list[str] | Database) -> Database:
-    """Evidence given as atom strings or as a Database."""
-    if isinstance(atoms, Database):
-        return atoms
-    return Database.from_strings(list(atoms))
-
-
 __all__ = ["GroundNetwork", "Node", "Component", "ground", "relevant", "components", "atom_name",
-           "collect_constants", "evidence_atoms", "GroundAtom"]
+           "collect_constants"]

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from functools import lru_cache
 
 import numpy as np
 
@@ -78,6 +79,7 @@ def _absorb_unary(factors: list[tuple[list[int], np.ndarray]]):
     return out
 
 
+@lru_cache(maxsize=1)
 def _pgmpy():
     """pgmpy's classes, imported lazily (about 2 s) and without its deprecation chatter."""
     with warnings.catch_warnings():
@@ -161,6 +163,7 @@ class ExactEngine:
     def __init__(self, net: GroundNetwork):
         self.net = net
         self._cache: dict[frozenset, _Prepared] = {}
+        self._by_query: dict[tuple, _Prepared] = {}
         self._checked = False
 
     def component_of(self, ids) -> Component:
@@ -174,10 +177,15 @@ class ExactEngine:
         raise InferenceError("query atom is observed")
 
     def prepared(self, ids) -> _Prepared:
+        ids_key = tuple(sorted(ids))
+        hit = self._by_query.get(ids_key)
+        if hit is not None:
+            return hit
         comp = self.component_of(ids)
         key = frozenset(comp.variables)
         if key not in self._cache:
             self._cache[key] = _Prepared(self.net, comp)
+        self._by_query[ids_key] = self._cache[key]
         return self._cache[key]
 
     def width(self, ids) -> float:

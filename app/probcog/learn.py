@@ -4,7 +4,8 @@ Every grounding of a fragment's child over the constants of the training databas
 of (parent configuration, child value). The database is closed-world: a Boolean atom it does not list is
 False; a non-Boolean atom it does not list is unknown and its groundings are skipped. Counting is
 vectorized: each predicate becomes a dense array of value indices over its argument constants, and a
-fragment's configurations are counted with one ``bincount``.
+fragment's configurations are counted with one ``bincount`` (pgmpy's ``DiscreteMLE`` would need a
+DataFrame row per grounding; the tests use it as an oracle and it agrees).
 
 Smoothing: ``prior="dirichlet"`` adds ``pseudo_count`` to every cell; ``prior="bdeu"`` adds
 ``equivalent_sample_size / (rows * values)`` (BDeu). Parent configurations never seen (no counts and
@@ -20,7 +21,7 @@ import numpy as np
 
 from app.probcog.database import Database
 from app.probcog.errors import DatabaseError, ModelError
-from app.probcog.ground import collect_constants
+from app.probcog.ground import collect_constants, precondition_types
 from app.probcog.logic import simplify
 from app.probcog.model import BOOLEAN, FALSE, Atom, Fragment, Model, validate
 
@@ -86,6 +87,8 @@ def fragment_counts(model: Model, frag: Fragment, tensors: dict[str, np.ndarray]
 
 
 def _precondition_mask(model, frag, consts, grid_vars, types, logical) -> np.ndarray:
+    types = precondition_types(model, frag)
+
     def known(pred, args):
         return logical.get((pred, args), FALSE if model.predicate(pred).range == BOOLEAN else None)
 

@@ -1,6 +1,6 @@
 """First-order formulas of hard constraints and preconditions, in ProbCog's syntax.
 
-Syntax: ``!`` not, ``^`` (or ``&``) and, ``v`` (or ``|``) or, ``=>``, ``<=>``, ``EXIST x,y (F)``,
+Syntax: ``!`` not, ``^`` (or ``&``) and, ``v`` (or ``|``; so ``v`` is no variable name) or, ``=>``, ``<=>``, ``EXIST x,y (F)``,
 ``FORALL x (F)``, atoms ``pred(t1,...)`` (Boolean) or ``pred(t1,...)=Value``, and (in)equality of
 terms ``x = y`` / ``x != y``. Lower-case identifiers are variables, the rest constants. A formula is
 grounded by :func:`simplify` (evidence and equalities folded in) and compiled to a truth table over its
@@ -214,6 +214,13 @@ def free_variables(f: Formula, bound: frozenset = frozenset()) -> list[str]:
 
     visit(f, bound)
     return out
+
+
+def subformulas(f: Formula):
+    """``f`` and every formula inside it."""
+    yield f
+    for sub in _children(f):
+        yield from subformulas(sub)
 
 
 def _children(f: Formula) -> tuple[Formula, ...]:

@@ -8,12 +8,12 @@ makes the table depend on which constant the variable is bound to.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Union
 
 from app.probcog.errors import ModelError
-from app.probcog.logic import Formula
+from app.probcog.logic import Formula, Lit, subformulas, variable_types as formula_types
 
 BOOLEAN = "Boolean"
 TRUE, FALSE = "True", "False"
@@ -86,7 +86,6 @@ class Model:
     aggregators: tuple[Aggregator, ...] = ()
     constraints: tuple[Constraint, ...] = ()
     description: str = ""
-    meta: tuple[tuple[str, str], ...] = field(default=())
 
     # --- lookups --------------------------------------------------------------------------------
     @cached_property
@@ -205,7 +204,7 @@ def validate(model: Model) -> Model:
                 raise ModelError(f"predicate {p.name}: unknown argument type {t!r}")
         model.values(p.name)
     for f in model.fragments:
-        types = model.variable_types(f)
+        model.variable_types(f)  # arities and consistent variable types
         if model.predicate(f.child.predicate).logical:
             raise ModelError(f"fragment for logical predicate {f.child.predicate}")
         for par in f.parents:
@@ -221,13 +220,21 @@ def validate(model: Model) -> Model:
             if len(f.table) != rows or any(len(r) != width for r in f.table):
                 raise ModelError(f"fragment {f.child}: table must be {rows} rows of {width} values "
                                  f"(given {len(f.table)} rows)")
-        del types
     for a in model.aggregators:
         model.variable_types(a)
         if a.function not in ("OR", "AND"):
             raise ModelError(f"aggregator {a.child}: unknown function {a.function!r}")
         if model.predicate(a.child.predicate).range != BOOLEAN or model.predicate(a.parent.predicate).range != BOOLEAN:
             raise ModelError(f"aggregator {a.child}: OR/AND need Boolean predicates")
+    for c in model.constraints + tuple((None, f.precondition) for f in model.fragments if f.precondition):
+        text, formula = (c.text, c.formula) if isinstance(c, Constraint) else ("precondition", c[1])
+        try:
+            formula_types(formula, lambda name: model.predicate(name).arg_types)
+            for lit in (g for g in subformulas(formula) if isinstance(g, Lit)):
+                if lit.value not in model.values(lit.predicate):
+                    raise ModelError(f"{lit.value!r} is not a value of {lit.predicate}")
+        except ModelError as exc:
+            raise ModelError(f"constraint {text!r}: {exc}") from None
     for p in model.predicates:
         if p.logical:
             continue

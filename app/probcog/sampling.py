@@ -119,7 +119,7 @@ def sample_component(net: GroundNetwork, comp: Component, targets: list[int], sa
             weights *= mass
             probs = np.where(mass[:, None] > 0, probs, 1.0)
         drawn = probs.argmax(axis=1) if node.kind == "aggregate" else _draw(probs, rng)
-        values[v] = drawn
+        values[v] = drawn.astype(np.int16)  # value indices; keeps many samples of many atoms small
         if v in cpos:
             prefix[:, cpos[v]] = drawn
             if radix < 2 ** 62:

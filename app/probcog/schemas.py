@@ -30,7 +30,7 @@ class ProbcogQueryRequest(BaseModel):
     queries: list[str] = Field(..., min_length=1, max_length=200,
                                description="atom patterns; ?x ranges over the constants of its type")
     method: Literal["auto", "exact", "sampling"] = "auto"
-    samples: int = Field(20000, ge=100, le=200_000)
+    samples: int = Field(20000, ge=100, le=100_000)
     seed: int = Field(0, ge=0)
 
     @model_validator(mode="after")

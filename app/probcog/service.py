@@ -71,7 +71,7 @@ def load_default_model():
 
 
 def load_observations(path: str | Path = DEFAULT_OBSERVATIONS) -> Database:
-    """The shipped observation database: YAML ``meals: [{id, meal, persons: [{id, name, seat, uses}]}]``
+    """The shipped observation database: YAML ``meals: [{id, meal, persons: [{name, seat, eats}]}]``
     turned into ground atoms (see ``models/README.md``)."""
     from app.probcog.observations import read_observations
     return read_observations(path)
@@ -96,15 +96,9 @@ def expand(net: GroundNetwork, patterns: list[str]) -> list[tuple[str, int, int]
     model = net.model
     out, seen = [], set()
     for pattern in patterns:
-        try:
-            atom = parse_atom(pattern, allow_variables=True)
-        except ModelSyntaxError as exc:
-            raise QueryError(f"bad query pattern {pattern!r}: {exc.reason}") from None
-        pred = model.predicate_map.get(atom.predicate)
-        if pred is None or pred.logical:
-            raise QueryError(f"query {pattern!r}: {atom.predicate!r} is not a random predicate of the model")
-        if len(atom.args) != len(pred.arg_types):
-            raise QueryError(f"query {pattern!r}: {atom.predicate} takes {len(pred.arg_types)} arguments")
+        atom = _query_atoms([pattern])[0]
+        _check_patterns(model, [atom])
+        pred = model.predicate(atom.predicate)
         choices = []
         for a, t in zip(atom.args, pred.arg_types):
             if a.startswith("?"):
@@ -164,8 +158,11 @@ def query(model, evidence, queries: list[str], method: str = "auto", samples: in
           seed: int = 0) -> QueryResult:
     """Probabilities of the ground atoms matching ``queries`` given ``evidence`` (atom strings or a
     :class:`Database`). Raises a :class:`ProbcogError` subclass on bad input or impossible evidence."""
-    start = time.perf_counter()
     _check_method(method, samples)
+    if method != "sampling":
+        from app.probcog.infer import _pgmpy
+        _pgmpy()  # a one-time import of about 2 s is not part of the answer's time
+    start = time.perf_counter()
     net, atoms = prepare(model, evidence, queries)
     result, _ = answer(net, atoms, method, samples, seed)
     return QueryResult(result.results, result.method, time.perf_counter() - start, result.ess,

@@ -69,6 +69,7 @@ class Interpreter:
         self.res = Resources()
         self.scopes: list[dict[str, Resolution]] = []
         self.stack: list[str] = []
+        self._order = 0
 
     # --- running ---------------------------------------------------------------------------
     def run(self) -> tuple[float, str | None]:
@@ -82,15 +83,17 @@ class Interpreter:
     def exec(self, node: Node, t: float) -> float:
         start = t
         parent = self.stack[-1] if self.stack else None
+        self._order += 1
+        order = self._order
         self.stack.append(node.id)
         try:
             end = self._dispatch(node, t)
         except F.PlanFailure as exc:
-            self._log(node, self._start_of(node, start), self._fail_time, parent, "failed", exc)
+            self._log(node, self._start_of(node, start), self._fail_time, parent, "failed", exc, order)
             raise
         finally:
             self.stack.pop()
-        self._log(node, self._start_of(node, start), end, parent, "succeeded", None)
+        self._log(node, self._start_of(node, start), end, parent, "succeeded", None, order)
         return end
 
     _fail_time = 0.0
@@ -98,12 +101,12 @@ class Interpreter:
     def _start_of(self, node: Node, t: float) -> float:
         return getattr(self, "_prim_start", t) if isinstance(node, Primitive) else t
 
-    def _log(self, node: Node, start: float, end: float, parent, outcome: str, exc) -> None:
+    def _log(self, node: Node, start: float, end: float, parent, outcome: str, exc, order: int) -> None:
         kind = node.verb if isinstance(node, Primitive) else node.kind
         path = self.plan.path(node.id) if node.id in self.plan else node.name()
         self.sim.rec.trace.tasks.append(TaskRecord(
             node.id, path, kind, node.name(), start, max(end, start), outcome,
-            type(exc).__name__ if exc else None, str(exc) if exc else "", parent))
+            type(exc).__name__ if exc else None, str(exc) if exc else "", parent, order))
 
     def _dispatch(self, node: Node, t: float) -> float:
         if isinstance(node, Primitive):

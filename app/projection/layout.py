@@ -14,7 +14,7 @@ from functools import cache
 from app.projection import furniture as fz
 from app.projection.errors import ObjectDoesNotFitError, SceneFormatError, UnknownObjectClassError
 from app.projection.kbview import ObjectGeometry, has_class, object_geometry
-from app.projection.scene import SceneSpec, load_scene_spec
+from app.projection.scene import SceneSpec, load_scene_spec, normalize_name
 from app.projection.shapes2d import Circle, Rect, Shape, contains, contains_point, intersects
 
 FIT_TOLERANCE = 0.002  # metres an object may stick out or overlap before the scene is rejected
@@ -146,7 +146,11 @@ def build_layout(spec: SceneSpec) -> Layout:
     return Layout(spec, surfaces, objects)
 
 
-@cache
 def load_layout(name: str) -> Layout:
     """The checked layout of a shipped scene (cached per process)."""
+    return _load_layout(normalize_name(name))
+
+
+@cache
+def _load_layout(name: str) -> Layout:
     return build_layout(load_scene_spec(name))

@@ -23,14 +23,31 @@ TURN_STEP = 0.25      # rad between samples when turning
 CONTACT = 0.005       # m: closer than this counts as touching
 BLOCK_DEPTH = 0.01    # m of penetration into an immovable body that stops the base
 CHECK_KINDS = ("wall", "furniture", "door", "drawer", "object")
+REPLANS = 2
+MAX_PUSH = 0.4       # m a chair can be shoved in one drive before it jams
+SHORT_MOVE = 1.5      # m: shorter repositionings are one quasi-holonomic move if the footprint fits
 
 
 def wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
+def _turn(out, t, x, y, yaw, ang, d) -> tuple[float, float]:
+    if abs(ang) < 1e-4:
+        return t, yaw
+    dur = profile_time(ang, d.rotation_speed, d.rotation_accel)
+    n = max(1, int(abs(ang) / TURN_STEP) + 1)
+    for k in range(1, n + 1):
+        tk = dur * k / n
+        out.append((t + tk, x, y, yaw + math.copysign(profile_position(tk, abs(ang), d.rotation_speed,
+                                                                          d.rotation_accel), ang)))
+    return t + dur, wrap(yaw + ang)
+
+
 def motion(start, waypoints, goal_yaw, d, escape=(0.0, 0.0)) -> list[tuple[float, float, float, float]]:
-    """Timed samples (t, x, y, yaw): an ``escape`` move (dx, dy) first, then rotate-drive-...-rotate."""
+    """Timed samples (t, x, y, yaw): an ``escape`` move (dx, dy) first, a turn on the spot towards
+    the path, one continuous drive along the polyline (one speed-up, one slow-down: the local
+    planner takes the corners without stopping), and a turn on the spot to the goal heading."""
     x, y, yaw = start
     t = 0.0
     out = [(0.0, x, y, yaw)]
@@ -44,53 +61,87 @@ def motion(start, waypoints, goal_yaw, d, escape=(0.0, 0.0)) -> list[tuple[float
             out.append((tk, x + s * escape[0], y + s * escape[1], yaw))
         x, y = x + escape[0], y + escape[1]
         t = dur
-        start = (x, y, yaw)
-        waypoints = [(x, y)] + list(waypoints[1:])
-    legs = []
-    for wx, wy in waypoints[1:]:
-        dist = math.hypot(wx - x, wy - y)
-        if dist < 1e-6:
-            continue
-        heading = math.atan2(wy - y, wx - x)
-        legs.append(("turn", wrap(heading - yaw)))
-        legs.append(("drive", dist, heading))
-        x, y, yaw = wx, wy, heading
-    legs.append(("turn", wrap(goal_yaw - yaw)))
-    x, y, yaw = start
-    for leg in legs:
-        if leg[0] == "turn":
-            ang = leg[1]
-            if abs(ang) < 1e-4:
-                continue
-            dur = profile_time(ang, d.rotation_speed, d.rotation_accel)
-            n = max(1, int(abs(ang) / TURN_STEP) + 1)
-            for k in range(1, n + 1):
-                tk = dur * k / n
-                out.append((t + tk, x, y, yaw + math.copysign(profile_position(tk, abs(ang), d.rotation_speed,
-                                                                                  d.rotation_accel), ang)))
-            yaw = wrap(yaw + ang)
-            t += dur
-        else:
-            _, dist, heading = leg
-            dur = profile_time(dist, d.forward_speed, d.acceleration)
-            n = max(1, int(dist / STEP) + 1)
-            for k in range(1, n + 1):
-                tk = dur * k / n
-                s = profile_position(tk, dist, d.forward_speed, d.acceleration)
-                out.append((t + tk, x + s * math.cos(heading), y + s * math.sin(heading), yaw))
-            x, y = x + dist * math.cos(heading), y + dist * math.sin(heading)
-            t += dur
+    pts = [(x, y)] + [p for p in waypoints[1:]]
+    segs = [(a, b, math.dist(a, b)) for a, b in zip(pts, pts[1:]) if math.dist(a, b) > 1e-6]
+    if segs:
+        (ax, ay), (bx, by), _ = segs[0]
+        t, yaw = _turn(out, t, x, y, yaw, wrap(math.atan2(by - ay, bx - ax) - yaw), d)
+        total = sum(L for _, _, L in segs)
+        dur = profile_time(total, d.forward_speed, d.acceleration)
+        n = max(1, int(total / STEP) + 1)
+        for k in range(1, n + 1):
+            tk = dur * k / n
+            s = profile_position(tk, total, d.forward_speed, d.acceleration)
+            for (ax, ay), (bx, by), L in segs:
+                if s <= L + 1e-9:
+                    break
+                s -= L
+            f = min(s / L, 1.0)
+            out.append((t + tk, ax + (bx - ax) * f, ay + (by - ay) * f, math.atan2(by - ay, bx - ax)))
+        t += dur
+        x, y, yaw = bx, by, math.atan2(by - ay, bx - ax)
+    _turn(out, t, x, y, yaw, wrap(goal_yaw - yaw), d)
     return out
 
 
-def _escape(sim: Sim, path) -> tuple[float, float]:
+def holonomic(start, goal, d) -> list[tuple[float, float, float, float]]:
+    """A short quasi-holonomic move: translate (forward fast, sideways slowly) while turning."""
+    x, y, yaw = start
+    c, s = math.cos(yaw), math.sin(yaw)
+    dx, dy = goal[0] - x, goal[1] - y
+    fwd, side = abs(c * dx + s * dy), abs(-s * dx + c * dy)
+    ang = wrap(goal[2] - yaw)
+    speed = d.forward_speed if fwd >= side * 3 else d.sideways_speed
+    dur = max(profile_time(math.hypot(dx, dy), speed, d.acceleration),
+              profile_time(ang, d.rotation_speed, d.rotation_accel))
+    n = max(2, int(max(math.hypot(dx, dy) / STEP, abs(ang) / TURN_STEP)) + 1)
+    return [(dur * k / n, x + dx * k / n, y + dy * k / n, yaw + ang * k / n) for k in range(n + 1)]
+
+
+def _holonomic_ok(sim: Sim, goal) -> bool:
+    x, y, yaw = sim.pose
+    if math.dist((x, y), goal[:2]) > SHORT_MOVE:
+        return False
+    obstacles = sim.belief.obstacles()
+    ang = wrap(goal[2] - yaw)
+    h = sim.robot.half
+    n = max(2, int(math.dist((x, y), goal[:2]) / 0.05) + int(abs(ang) / 0.1) + 1)
+    return all(footprint_free(Rect(x + (goal[0] - x) * k / n, y + (goal[1] - y) * k / n, h, h, yaw + ang * k / n),
+                              obstacles, 0.0) for k in range(n + 1))
+
+
+def _bumped_away(sim: Sim) -> tuple[float, float] | None:
+    """Touching something (the bumper knows): step straight away from it first."""
+    x, y, yaw = sim.pose
+    touching = sorted(b for a, b in sim.contacts if a == "robot")
+    if not touching:
+        return None
+    ux = uy = 0.0
+    for other in touching:
+        for p in sim.world.closest(sim.robot.name, other, CONTACT):
+            ux, uy = ux + p[5][0] - p[6][0], uy + p[5][1] - p[6][1]
+    norm = math.hypot(ux, uy)
+    if norm < 1e-9:
+        return None
+    ux, uy = ux / norm, uy / norm
+    h = sim.robot.half
+    for dist in (0.1, 0.2, 0.3):
+        if footprint_free(Rect(x + ux * dist, y + uy * dist, h, h, yaw), sim.belief.obstacles(), 0.0):
+            return ux * dist, uy * dist
+    return None
+
+
+def _escape(sim: Sim, goal) -> tuple[float, float]:
     """A short holonomic move (back, back-sideways, sideways) that gives the base room to turn."""
+    bumped = _bumped_away(sim)
+    if bumped is not None:
+        return bumped
     obstacles = sim.belief.obstacles()
     x, y, yaw = sim.pose
     need = sim.robot.radius + CLEARANCE
-    if len(path) < 2 or clearance(obstacles, x, y) >= need:
+    if math.dist((x, y), goal[:2]) < 0.05 or clearance(obstacles, x, y) >= need:
         return 0.0, 0.0
-    heading = math.atan2(path[1][1] - y, path[1][0] - x)
+    heading = math.atan2(goal[1] - y, goal[0] - x)
     if abs(wrap(heading - yaw)) < 0.3:
         return 0.0, 0.0
     h = sim.robot.half
@@ -129,8 +180,11 @@ def _candidates(sim: Sim, movers: list[str]) -> tuple[list[str], np.ndarray]:
     return names, np.array(boxes).reshape(-1, 4)
 
 
-def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: float) -> float:
-    """Drive to ``goal`` (x, y, yaw); returns the end time or raises a navigation failure."""
+def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: float, attempt: int = 0) -> float:
+    """Drive to ``goal`` (x, y, yaw); returns the end time or raises a navigation failure.
+
+    Blocked by something movable it did not know of, the module marks it in the map and replans
+    (a move_base-style recovery), at most :data:`REPLANS` times; the collision stays in the trace."""
     d = sim.robot.durations
     carried = sim.held_objects()
     sim.rec.expect(task, ["LocChange(robot)"] + [f"LocChange({o})" for o in carried])
@@ -138,14 +192,19 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     grid = grid_for(sim.spec.bounds, sim.belief.obstacles(), sim.robot.radius + CLEARANCE)
     if math.dist(sim.pose[:2], goal[:2]) < 0.01 and abs(wrap(sim.pose[2] - goal[2])) < 0.02:
         return t0                                     # already there
-    path = plan_path(grid, (sim.pose[0], sim.pose[1]), (goal[0], goal[1]))
-    if path is None:
+    samples = None
+    escape = _escape(sim, goal)
+    path = plan_path(grid, (sim.pose[0] + escape[0], sim.pose[1] + escape[1]), (goal[0], goal[1]))
+    if path is not None:
+        tight = clearance(sim.belief.obstacles(), goal[0], goal[1]) < sim.robot.radius + CLEARANCE
+        samples = motion(sim.pose, _dock(grid, path, goal, tight), goal[2], d, escape)
+    if _holonomic_ok(sim, goal):
+        short = holonomic(sim.pose, goal, d)
+        if samples is None or short[-1][0] < samples[-1][0]:
+            samples = short
+    if samples is None:
         raise F.NoPath(f"no path on the belief map from ({sim.pose[0]:.2f}, {sim.pose[1]:.2f}) "
                        f"to ({goal[0]:.2f}, {goal[1]:.2f})", t0 + d.goal_overhead)
-    tight = clearance(sim.belief.obstacles(), goal[0], goal[1]) < sim.robot.radius + CLEARANCE
-    path = _dock(grid, path, goal, tight)
-    escape = _escape(sim, path)
-    samples = motion(sim.pose, path, goal[2], d, escape)
     t_start = t0 + d.goal_overhead
     if len(samples) <= 1:
         return t_start
@@ -163,7 +222,7 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     sim.rec.begin("Moving", ("robot",), t_start, "B")
     prev = samples[0]
     blocked: str | None = None
-    pushed: list[str] = []
+    pushed: dict[str, float] = {}
     t_end = t_start + samples[-1][0]
     for k, (ts, x, y, yaw) in enumerate(samples[1:], start=1):
         t = t_start + ts
@@ -185,9 +244,9 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
                         sim.rec.begin("Contact", (a, other), t)
                         sim.contacts.add((a, other))
                     if p[8] < 0 and mover == sim.robot.name:
-                        if sim.world.info[sim.world.ids[other]].movable:
-                            _push(sim, other, p, t, pushed)
-                        elif p[8] < -BLOCK_DEPTH:
+                        if sim.world.info[sim.world.ids[other]].movable and _push(sim, other, p, t, pushed):
+                            continue
+                        if p[8] < -BLOCK_DEPTH:
                             blocked = other
             mover_names = {"robot", *carried}
             for pair in sorted(p_ for p_ in sim.contacts - touching_now if p_[0] in mover_names):
@@ -205,28 +264,44 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     sim.trace_robot(t_end)
     for o in carried:
         sim.trace_object(o, t_end)
-    for o in movers + pushed:
+    for o in movers + sorted(pushed):
         sim.rec.end("Moving", (o if o != sim.robot.name else "robot",), t_end)
     sim.rec.end("Moving", ("robot",), t_end, "B")
     sim.belief.robot_pose = sim.pose
     sim.set_robot_place(t_end)
     if blocked:
+        info = sim.world.info[sim.world.ids[blocked]]
+        if info.movable and blocked in sim.belief.furniture:     # the bump marks it in the map
+            f = sim.belief.furniture[blocked]
+            (bx, by, _), byaw = sim.world.pose(blocked)
+            rect = Rect(bx, by, f.size[0] / 2, f.size[1] / 2, byaw)
+            sim.belief.know_furniture(blocked, rect)
+            h = sim.robot.half
+            if attempt < REPLANS and footprint_free(Rect(goal[0], goal[1], h, h, goal[2]), ((blocked, rect),), 0.0):
+                return navigate(sim, goal, task, t_end, attempt + 1)
         raise F.BlockedByObstacle(f"the base ran into {blocked} at ({prev[1]:.2f}, {prev[2]:.2f})", t_end)
     return t_end
 
 
-def _push(sim: Sim, other: str, p, t: float, pushed: list[str]) -> None:
-    """The base shoves a light body out of its way (along the contact normal, in the floor plane)."""
+def _push(sim: Sim, other: str, p, t: float, pushed: dict[str, float]) -> bool:
+    """The base shoves a light body out of its way (along the contact normal, in the floor plane);
+    False when the body is jammed against something that does not move (a table, a wall) or has
+    been shoved :data:`MAX_PUSH` already (it tips or sticks: the bumper stops the base)."""
     nx, ny = p[7][0], p[7][1]
     norm = math.hypot(nx, ny)
-    if norm < 1e-9:
-        return
+    if norm < 1e-9 or pushed.get(other, 0.0) > MAX_PUSH:
+        return False
     depth = p[8] - 0.001
+    pushed[other] = pushed.get(other, 0.0) - depth
     pos, q = sim.world.full_pose(other)
     new = (pos[0] + nx / norm * depth, pos[1] + ny / norm * depth, pos[2])
     sim.world.set_pose(other, new, q)
+    for name, _, dist in sim.world.touching(other, 0.0):
+        if dist < -BLOCK_DEPTH and not sim.world.info[sim.world.ids[name]].movable:
+            sim.world.set_pose(other, pos, q)
+            return False
     sim.trace_object(other, t)
-    if other not in pushed:
-        pushed.append(other)
+    if not sim.rec.is_open("Moving", (other,)):
         sim.rec.event("LocChange", (other,), t)
         sim.rec.begin("Moving", (other,), t)
+    return True

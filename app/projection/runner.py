@@ -36,8 +36,10 @@ class ProjectionResult:
     outcome: str                           # "succeeded" | "failed"
     failure: str | None
     wall_s: float
-    final_poses: dict[str, tuple[float, float, float]] = field(default_factory=dict)
+    final_poses: dict[str, tuple[float, float, float, float]] = field(default_factory=dict)  # x, y, z, yaw
     robot_pose: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    furniture_poses: dict[str, tuple[float, float, float]] = field(default_factory=dict)   # movable: x, y, yaw
+    open_state: dict[str, bool] = field(default_factory=dict)
 
     @property
     def succeeded(self) -> bool:
@@ -80,13 +82,17 @@ def project(plan: Plan | Node, scene: str = "kitchen", seed: int = 0) -> Project
         _jitter_chairs(sim, seed)
         end, failure = Interpreter(sim, plan).run()
         trace = sim.rec.finish(end)
-        poses = {o: tuple(round(v, 4) for v in sim.world.pose(o)[0]) for o in sorted(layout.objects)}
+        poses = {o: tuple(round(v, 4) for v in (*sim.world.pose(o)[0], sim.world.pose(o)[1]))
+                 for o in sorted(layout.objects)}
+        moved = {f.id: tuple(round(v, 4) for v in (*sim.world.pose(f.id)[0][:2], sim.world.pose(f.id)[1]))
+                 for f in layout.spec.furniture if f.movable}
     finally:
         sim.world.close()
     return ProjectionResult(scene=layout.name, seed=seed, trace=trace, duration=end,
                             outcome="failed" if failure else "succeeded", failure=failure,
                             wall_s=time.perf_counter() - t_wall, final_poses=poses,
-                            robot_pose=tuple(round(v, 4) for v in sim.pose))
+                            robot_pose=tuple(round(v, 4) for v in sim.pose), furniture_poses=moved,
+                            open_state=dict(sim.is_open))
 
 
 def _warm() -> None:

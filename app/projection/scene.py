@@ -208,9 +208,18 @@ def _object(scene: str, i: int, d: Any) -> ObjectSpec:
                       yaw=math.radians(r.num("yaw", 0.0)))
 
 
-@cache
+def normalize_name(name: str) -> str:
+    """``living_room`` and ``Living-Room`` name the scene ``living-room``."""
+    return str(name).strip().lower().replace("_", "-")
+
+
 def load_scene_spec(name: str) -> SceneSpec:
     """The validated spec of scene ``name`` (cached: specs are immutable)."""
+    return _load_spec(normalize_name(name))
+
+
+@cache
+def _load_spec(name: str) -> SceneSpec:
     data = _raw(name)
     top = _Reader(name, "top level", data)
     walls = []

@@ -62,6 +62,7 @@ class TaskRecord:
     failure: str | None = None       # failure class name
     message: str = ""
     parent: str | None = None        # node id of the enclosing task run
+    order: int = 0                   # when the run started, in execution order (ties in time)
 
 
 @dataclass(frozen=True)
@@ -244,5 +245,5 @@ class Recorder:
         tr.duration = t_end
         tr.events.sort(key=lambda e: e.time)
         tr.intervals.sort(key=lambda i: (i.start, i.name, i.args))
-        tr.tasks.sort(key=lambda r: (r.start, -r.end))
+        tr.tasks.sort(key=lambda r: (r.start, r.order))
         return tr

@@ -7,7 +7,10 @@ whole-world simulation.  Collision checks are per pair (``getClosestPoints``), s
 """
 from __future__ import annotations
 
+import contextlib
 import math
+import os
+import sys
 from dataclasses import dataclass
 
 import pybullet
@@ -32,6 +35,25 @@ def yaw_of(q) -> float:
     return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
 
+@contextlib.contextmanager
+def _quiet_stdout():
+    """pybullet's C code prints ``argv[0]=`` to fd 1 on connect; keep stdout clean (``--json``)."""
+    try:
+        sys.stdout.flush()
+        saved = os.dup(1)
+    except (OSError, ValueError):
+        yield
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+
+
 @dataclass
 class BodyInfo:
     name: str
@@ -44,7 +66,8 @@ class World:
 
     def __init__(self, layout: Layout, robot: RobotModel) -> None:
         self.layout = layout
-        self.client = BulletClient(connection_mode=pybullet.DIRECT)
+        with _quiet_stdout():
+            self.client = BulletClient(connection_mode=pybullet.DIRECT)
         c = self.client
         c.setGravity(0, 0, -9.81)
         c.setPhysicsEngineParameter(fixedTimeStep=SETTLE_DT, numSolverIterations=20, deterministicOverlappingPairs=1)

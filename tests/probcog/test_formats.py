@@ -37,6 +37,8 @@ def test_probcog_meals_model_reads(meals):
 def test_yaml_round_trip_keeps_the_model(tiny):
     again = loads_model(dumps_model(tiny))
     assert again == tiny
+    guests = read_model(FIXTURES / "guests.yaml")  # preconditions and a logical predicate
+    assert loads_model(dumps_model(guests)) == guests
 
 
 def test_default_model_loads_and_has_the_constraints():
@@ -110,3 +112,19 @@ def test_inconsistent_model_is_a_model_error(tmp_path):
                                                                 "args: [objType_p, chairT, objType_m]")
     with pytest.raises((ModelError, ModelSyntaxError), match="chairT"):
         loads_model(text, tmp_path / "m.yaml")
+
+
+def test_constraint_with_unknown_predicate_is_rejected_at_load():
+    text = (TINY.parent / "tiny_model.yaml").read_text().replace("=> p = p2", "=> likes(p,p2)")
+    with pytest.raises(ModelError, match="unknown predicate 'likes'"):
+        loads_model(text, "m.yaml")
+
+
+def test_yaml_aliases_and_huge_groundings_are_refused(tiny):
+    from app.probcog.service import query
+    bomb = "format: cogito-bln/1\na: &a [x, x, x]\nb: [*a, *a, *a]\n"
+    with pytest.raises(ModelSyntaxError, match="aliases"):
+        loads_model(bomb, "bomb.yaml")
+    many = [f"takesPartIn(P{k},M)" for k in range(600)]  # 600 persons: 720,000 seat-constraint groundings
+    with pytest.raises(ModelError, match="too many constants"):
+        query(tiny, many, ["sitsAtIn(P1,SeatA,M)"])

@@ -71,3 +71,44 @@ def test_relearn_from_rows_as_the_service_stores_them(default_model):
     db = Database.from_dict(Database.from_rows(rows).to_dict())
     assert relearn(default_model, db).fragments_for("sitsAtIn")[0].table == \
         relearn(structure(default_model), load_observations()).fragments_for("sitsAtIn")[0].table
+
+
+def test_preconditions_select_the_fragment_when_grounding_and_learning():
+    from app.probcog.format import read_model as read
+    from app.probcog.service import query
+    model = read(TINY.parent / "guests.yaml")
+    ev = ["mealT(M)=Dinner", "isGuest(G)", "takesPartIn(H,M)=False"]
+    r = query(model, ev, ["takesPartIn(G,M)", "takesPartIn(X,M)"])
+    assert r.results["takesPartIn(G,M)"] == pytest.approx(0.6) and r.results["takesPartIn(X,M)"] == pytest.approx(0.8)
+    db = Database.from_strings(["isGuest(G1)", "isGuest(G2)", "mealT(M1)=Dinner", "mealT(M2)=Dinner",
+                                "takesPartIn(G1,M1)", "takesPartIn(H1,M1)", "takesPartIn(H1,M2)",
+                                "mealT(M3)=Breakfast", "takesPartIn(H1,M3)"])
+    learned = learn(structure(model), db)
+    host, guest = learned.fragments_for("takesPartIn")
+    assert host.table == ((1.0, 0.0), (1.0, 0.0))  # H1 at every meal
+    assert np.allclose(guest.table[1], (0.25, 0.75))  # two guests, two dinners: one visit
+    assert guest.table[0] == (0.0, 1.0)  # no guest at breakfast
+
+
+def test_counting_agrees_with_pgmpys_estimator_on_the_groundings(tiny, tiny_train):
+    """pgmpy's DiscreteMLE on one row per grounding of sitsAtIn is an independent oracle."""
+    import itertools
+    import warnings
+
+    import pandas as pd
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FutureWarning)
+        from pgmpy.models import DiscreteBayesianNetwork
+        from pgmpy.parameter_estimator import DiscreteMLE
+    facts = tiny_train.as_map()
+    names = {"Pa": "Ann", "Pb": "Bob"}
+    rows = [{"name": names[p], "pl": s, "tp": facts.get(("takesPartIn", (p, m)), "False"),
+             "sits": facts.get(("sitsAtIn", (p, s, m)), "False")}
+            for p, m, s in itertools.product(names, ["M1", "M2", "M3"], ["SeatA", "SeatB"])]
+    net = DiscreteBayesianNetwork([("name", "sits"), ("pl", "sits"), ("tp", "sits")])
+    states = {"name": ["Ann", "Bob"], "pl": ["SeatA", "SeatB"], "tp": ["True", "False"], "sits": ["True", "False"]}
+    fitted = DiscreteMLE(state_names=states).fit(net, pd.DataFrame(rows))
+    cpd = next(c for c in fitted.parameters_ if c.variable == "sits")
+    assert cpd.variables == ["sits", "name", "pl", "tp"]  # pgmpy sorts parents: the fragment's order here
+    ours = np.array(learn(structure(tiny), tiny_train).fragments_for("sitsAtIn")[0].table)
+    assert np.allclose(ours.T, cpd.get_values())

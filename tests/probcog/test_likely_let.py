@@ -49,3 +49,14 @@ def test_bad_specs_are_rejected(default_model):
         likely_let(default_model, ev, [LetSpec("x", "sitsAtIn(?p,?s,M)", argmax="?p", threshold=0.1)])
     with pytest.raises(QueryError, match="argmax variable"):
         likely_let(default_model, ev, [LetSpec("x", "sitsAtIn(?p,?s,M)", argmax="?q")])
+
+
+def test_paper_likely_let_on_the_probcog_meals_model(meals, query1):
+    """Fig. 14b: argmax seats, utensils above 0.05 -- Anna gets cup, knife and plate."""
+    spec = [LetSpec("places", "sitsAtIn(?person,?seat,M)", argmax="?person"),
+            LetSpec("utensils", "usesAnyIn(?person,?utensil,M)", threshold=0.05)]
+    got = likely_let(meals, query1, spec)
+    assert got.values("places", "?seat")[0] == "Seat1" and len(set(got.values("places", "?seat"))) == 3
+    utensils = {p: {b.get("?utensil") for b in bs} for p, bs in got.grouped("utensils", "?person").items()}
+    assert utensils["P1"] == {"Cup", "Knife", "Plate"}
+    assert utensils["P2"] >= {"Cup", "Knife", "Plate", "Glass", "Spoon", "Bowl"}

@@ -74,7 +74,7 @@ objects:
   - {id: pancake-mix-0, class: PancakeMix, support: counter, at: [-0.1, -0.2]}
   # sink: one place setting left to dry after washing up
   - {id: plate-4, class: DinnerPlate, support: sink, at: [-0.2, 0.0]}
-  - {id: cup-4, class: DrinkingMug, support: sink, at: [0.2, 0.17]}
+  - {id: cup-4, class: DrinkingMug, support: sink, at: [0.33, 0.05]}
   - {id: fork-4, class: DinnerFork, support: sink, at: [0.18, -0.02]}
   - {id: knife-4, class: TableKnife, support: sink, at: [0.18, -0.1]}
   - {id: spoon-4, class: Spoon-SilverwarePiece, support: sink, at: [0.18, -0.2]}
