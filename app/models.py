@@ -196,9 +196,11 @@ class Observation(Base):
     """One observed episode (e.g. a meal: who sat where, who used what) as ground atoms."""
 
     __tablename__ = "observations"
+    __table_args__ = (UniqueConstraint("model_name", "episode"),)
 
     id: Mapped[int] = mapped_column(primary_key=True)
     model_name: Mapped[str] = mapped_column(String(100), index=True)
+    episode: Mapped[str] = mapped_column(String(100))            # e.g. the meal id
     atoms: Mapped[list[Any]] = mapped_column(JSON)               # [{"predicate", "args", "value"}]
     source: Mapped[str] = mapped_column(String(200), default="")
     created_at: Mapped[datetime] = mapped_column(default=utcnow)

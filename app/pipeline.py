@@ -93,3 +93,43 @@ def run_plan_job(ctx: JobContext, data: dict[str, Any]) -> None:
                 "actions": len(formal.actions), "status": PlanStatus.imported.value}
 
     ctx.commit_result(write)
+
+
+# --- relearning a probabilistic model from stored observations ----------------------------
+
+RELEARN_JOB = "relearn"
+
+
+def observations_database(session, name: str):
+    """The shipped observations plus every episode stored for ``name`` in the service database."""
+    from app import repository as repo
+    from app.probcog.database import Database
+    from app.probcog.service import load_observations
+    stored = Database.from_rows(repo.observation_rows(session, name))
+    return load_observations() + stored, repo.count_observations(session, name)
+
+
+@job_handler(RELEARN_JOB)
+def run_relearn_job(ctx: JobContext, data: dict[str, Any]) -> None:
+    from app import repository as repo
+    from app.db import session_scope
+    from app.probcog.errors import ProbcogError
+    from app.probcog.format import dumps_model
+    from app.probcog.service import BUILTIN_MODELS, load_model, relearn
+
+    name = data["model"]
+    if name not in BUILTIN_MODELS:
+        raise JobError(f"no model structure named {name!r} to relearn (known: {', '.join(BUILTIN_MODELS)})")
+    with session_scope(ctx.settings.database_url) as session:
+        database, stored = observations_database(session, name)
+    ctx.progress("learn", 0.3, f"counting over {len(database)} ground atoms ({stored} stored episodes)")
+    try:
+        text = dumps_model(relearn(load_model(name), database))
+    except ProbcogError as exc:
+        raise JobError(str(exc)) from exc
+
+    def write(session) -> dict[str, Any]:
+        row = repo.save_prob_model(session, name, text, trained_on=stored)
+        return {"model": row.name, "stored_episodes": stored, "atoms": len(database)}
+
+    ctx.commit_result(write)

@@ -15,7 +15,7 @@ from typing import Any, Sequence
 from sqlalchemy import func, or_, select, update
 from sqlalchemy.orm import Session
 
-from app.models import FormalInstructions, HowTo, Plan, PlanStatus, PlanVersion
+from app.models import FormalInstructions, HowTo, Observation, Plan, PlanStatus, PlanVersion, ProbModel
 
 
 class NotFound(LookupError):
@@ -203,3 +203,54 @@ def _title_of(data: dict[str, Any], fallback: str) -> str:
         if isinstance(entry, (list, tuple)) and len(entry) == 2 and entry[0] == "title" and entry[1]:
             return str(entry[1])
     return fallback
+
+
+# --- probabilistic models and their observations ----------------------------------------
+
+
+def observation_episode_ids(session: Session, model_name: str) -> set[str]:
+    rows = session.scalars(select(Observation.episode).where(Observation.model_name == model_name)).all()
+    return set(rows)
+
+
+def add_observations(session: Session, model_name: str, episodes: list[tuple[str, list[dict[str, Any]]]],
+                     source: str) -> int:
+    """Store observed episodes (id, ground atoms); an id stored before is refused, nothing is written."""
+    taken = observation_episode_ids(session, model_name)
+    clashes = sorted({eid for eid, _ in episodes} & taken)
+    if clashes:
+        raise ValueError(f"episode ids already stored for {model_name}: {', '.join(clashes[:10])}")
+    for eid, atoms in episodes:
+        session.add(Observation(model_name=model_name, episode=eid, atoms=atoms, source=source))
+    session.flush()
+    return len(episodes)
+
+
+def observation_rows(session: Session, model_name: str) -> list[tuple[str, list[str], str]]:
+    """All stored ground atoms of a model as (predicate, args, value) rows, oldest first."""
+    rows: list[tuple[str, list[str], str]] = []
+    for obs in session.scalars(select(Observation).where(Observation.model_name == model_name)
+                               .order_by(Observation.id)):
+        rows.extend((a["predicate"], list(a["args"]), a["value"]) for a in obs.atoms)
+    return rows
+
+
+def count_observations(session: Session, model_name: str) -> int:
+    return session.scalar(select(func.count()).select_from(Observation)
+                          .where(Observation.model_name == model_name)) or 0
+
+
+def save_prob_model(session: Session, name: str, text: str, trained_on: int) -> ProbModel:
+    row = session.scalar(select(ProbModel).where(ProbModel.name == name))
+    if row is None:
+        row = ProbModel(name=name, spec={}, trained_on=0)
+        session.add(row)
+    row.spec = {"format": "cogito-bln/1", "text": text}
+    row.trained_on = trained_on
+    session.flush()
+    return row
+
+
+def stored_prob_model_text(session: Session, name: str) -> str | None:
+    row = session.scalar(select(ProbModel).where(ProbModel.name == name))
+    return row.spec.get("text") if row is not None else None

@@ -9,6 +9,7 @@ Every node run becomes a task record; failures are plan failures, never exceptio
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 
 from app.planlib.designators import Designator, LocationDesig, Missing, ObjectDesig, Var
@@ -261,6 +262,8 @@ class Interpreter:
             sim.belief.placing = obj
             place = self.resolve(node.at, "put-down: where")
             sim.belief.placing = None
+            if isinstance(place, (tuple, list)) and len(place) in (2, 3, 4):
+                place = explicit_placement(sim, place)
             if not isinstance(place, Placement):
                 raise F.DesignatorUnresolved(f"put-down: {node.at} is not a placement ({place!r})")
             end = put_down(sim, obj, place, _arm(node.arm), n, t)
@@ -289,6 +292,21 @@ class Interpreter:
                 raise F.DesignatorUnresolved(f"wait: the duration is missing ({node.duration})")
             return dev.wait(sim, node.duration, n, t)
         raise PlanInputError(f"no process module for the action {node.verb!r} ({node.id})")
+
+
+def explicit_placement(sim: Sim, pose) -> Placement:
+    """A put-down pose given as numbers, (x, y[, z[, yaw]]): on whatever surface is under it."""
+    from app.projection.shapes2d import contains_point
+
+    x, y = float(pose[0]), float(pose[1])
+    yaw = float(pose[3]) if len(pose) > 3 else 0.0
+    under = [s for s in sim.layout.surfaces.values() if s.ceiling is None and contains_point(s.rect, x, y)]
+    if under:
+        surf = max(under, key=lambda s: s.z)
+        return Placement(x, y, yaw, surf.id, surf.z)
+    nearest = min(sim.layout.surfaces.values(), key=lambda s: math.dist((s.rect.cx, s.rect.cy), (x, y)))
+    z = float(pose[2]) if len(pose) > 2 else nearest.z
+    return Placement(x, y, yaw, nearest.id, z)
 
 
 def _arm(arm) -> str | None:

@@ -71,14 +71,18 @@ def _jitter_chairs(sim: Sim, seed: int) -> None:
             sim.world.set_pose(f.id, (x + dx, y + dy, z), yaw + sim.rng.uniform(-1, 1) * CHAIR_JITTER[1])
 
 
-def project(plan: Plan | Node, scene: str = "kitchen", seed: int = 0) -> ProjectionResult:
-    """Run ``plan`` in ``scene``; raises :class:`ProjectionError` only for bad input."""
+def project(plan: Plan | Node, scene: str = "kitchen", seed: int = 0,
+            robot_start: tuple[float, float, float] | None = None) -> ProjectionResult:
+    """Run ``plan`` in ``scene`` (the robot at ``robot_start`` = x, y, yaw in radians, default the
+    scene's); raises :class:`ProjectionError` only for bad input."""
     t_wall = time.perf_counter()
     plan = _as_plan(plan)
     layout = load_layout(scene)
     robot = load_robot()
     sim = Sim(layout, robot, projection_registry(robot), seed)
     try:
+        if robot_start is not None:
+            sim.start_at(tuple(float(v) for v in robot_start))
         _jitter_chairs(sim, seed)
         end, failure = Interpreter(sim, plan).run()
         trace = sim.rec.finish(end)

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass, field
 from functools import cache
 from importlib import resources
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -220,7 +221,28 @@ def load_scene_spec(name: str) -> SceneSpec:
 
 @cache
 def _load_spec(name: str) -> SceneSpec:
-    data = _raw(name)
+    return _parse(name, _raw(name))
+
+
+def load_scene_file(path: str | Path) -> SceneSpec:
+    """A scene from any YAML file (``extends`` names a shipped scene); for tests and new scenes."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise SceneFormatError(f"cannot read scene file {path}: {exc}") from exc
+    except yaml.YAMLError as exc:
+        raise SceneFormatError(f"scene file {path}: not valid YAML: {exc}") from exc
+    if not isinstance(data, dict):
+        raise SceneFormatError(f"scene file {path}: the file must hold a mapping")
+    if "extends" in data:
+        base = dict(_raw(normalize_name(data.pop("extends"))))
+        base.update(data)
+        data = base
+    return _parse(str(data.get("name", path.stem)), data)
+
+
+def _parse(name: str, data: dict) -> SceneSpec:
     top = _Reader(name, "top level", data)
     walls = []
     for i, w in enumerate(top.list("walls", [])):

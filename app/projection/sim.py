@@ -40,7 +40,20 @@ class Sim:
         self.contents: dict[str, dict[str, float]] = {}
         self.placing: str | None = None          # the object a location designator is resolved for
         self.place_name = ""
+        self.move_robot(self.pose)
         self._start_occasions()
+
+    def start_at(self, pose: tuple[float, float, float]) -> None:
+        """Start the robot elsewhere than the scene says (before anything ran)."""
+        for dom in ("W", "B"):
+            self.rec._open.pop(("Loc", ("robot", self.place_name), dom), None)
+        self.rec.trace.robot_path.clear()
+        self.move_robot(pose)
+        self.belief.robot_pose = self.pose
+        self.place_name = self.robot_place()
+        for dom in ("W", "B"):
+            self.rec.begin("Loc", ("robot", self.place_name), 0.0, dom)
+        self.trace_robot(0.0)
 
     # --- names -------------------------------------------------------------------------
     def owner(self, support: str | None) -> str:

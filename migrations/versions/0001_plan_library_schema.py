@@ -2,7 +2,7 @@
 
 Revision ID: 0001
 Revises: 
-Create Date: 2026-12-14 00:08:25.407358
+Create Date: 2026-12-14 00:29:03.824726
 """
 from alembic import op
 import sqlalchemy as sa
@@ -28,10 +28,12 @@ def upgrade() -> None:
     op.create_table('observations',
     sa.Column('id', sa.Integer(), nullable=False),
     sa.Column('model_name', sa.String(length=100), nullable=False),
+    sa.Column('episode', sa.String(length=100), nullable=False),
     sa.Column('atoms', sa.JSON(), nullable=False),
     sa.Column('source', sa.String(length=200), nullable=False),
     sa.Column('created_at', sa.DateTime(timezone=True), nullable=False),
-    sa.PrimaryKeyConstraint('id', name=op.f('pk_observations'))
+    sa.PrimaryKeyConstraint('id', name=op.f('pk_observations')),
+    sa.UniqueConstraint('model_name', 'episode', name=op.f('uq_observations_model_name_episode'))
     )
     with op.batch_alter_table('observations', schema=None) as batch_op:
         batch_op.create_index(batch_op.f('ix_observations_model_name'), ['model_name'], unique=False)
