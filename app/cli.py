@@ -149,7 +149,8 @@ def bench_projection(as_json: bool = typer.Option(False, "--json", help="print o
 @bench_app.command("api")
 def bench_api(as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
               plans: int = typer.Option(10_000, min=1), requests: int = typer.Option(6000, min=1),
-              threads: int = typer.Option(4, min=1), api_workers: int = typer.Option(1, min=1)) -> None:
+              threads: int = typer.Option(4, min=1),
+              api_workers: int = typer.Option(2, min=1, help="uvicorn workers (one per core here)")) -> None:
     """Plan-library browse endpoints: req/s and p50/p95 latency over 10,000 plans (SQLite)."""
     from app.bench.api import run
     result = run(as_json=as_json, plans=plans, requests=requests, threads=threads, api_workers=api_workers)

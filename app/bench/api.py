@@ -29,33 +29,38 @@ TASKS = ["SettingATable", "MakingPancakes", "CookingPasta", "BoilingWater", "Mak
 SCENES = ["kitchen", "living_room"]
 
 CLIENT = r'''
-import json, random, sys, threading, time, httpx
-base, n_plans, total, threads, seconds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5])
+# A light client (http.client over keep-alive connections) so the server, not the client, is measured.
+import http.client, json, random, sys, threading, time, urllib.parse
+host, port = sys.argv[1].rsplit("//", 1)[1].split(":")
+n_plans, total, threads, seconds = int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5])
 tasks = ["SettingATable", "MakingPancakes", "CookingPasta", "BoilingWater", "MakingTea", "CleaningTheTable"]
 lat, errors, lock = [], [0], threading.Lock()
 deadline = time.perf_counter() + seconds
 def drive(seed, count):
     rnd = random.Random(seed)
-    with httpx.Client(base_url=base, timeout=10) as c:
-        for i in range(count):
-            if time.perf_counter() > deadline:
-                return
-            kind = i % 4
-            if kind == 0:
-                url, params = "/api/v1/plans", {"limit": 20, "offset": rnd.randrange(0, 2000, 20)}
-            elif kind == 1:
-                url, params = "/api/v1/plans", {"task_concept": rnd.choice(tasks), "status": "optimized", "limit": 20}
-            elif kind == 2:
-                url, params = "/api/v1/plans", {"q": "table", "scene": "kitchen", "limit": 10, "offset": rnd.randrange(0, 200, 10)}
-            else:
-                url, params = "/api/v1/plans/%d" % rnd.randint(1, n_plans), None
-            t = time.perf_counter()
-            r = c.get(url, params=params)
-            dt = time.perf_counter() - t
-            with lock:
-                lat.append(dt)
-                if r.status_code != 200:
-                    errors[0] += 1
+    conn = http.client.HTTPConnection(host, int(port), timeout=10)
+    for i in range(count):
+        if time.perf_counter() > deadline:
+            break
+        kind = i % 4
+        if kind == 0:
+            path = "/api/v1/plans?" + urllib.parse.urlencode({"limit": 20, "offset": rnd.randrange(0, 2000, 20)})
+        elif kind == 1:
+            path = "/api/v1/plans?" + urllib.parse.urlencode({"task_concept": rnd.choice(tasks), "status": "optimized", "limit": 20})
+        elif kind == 2:
+            path = "/api/v1/plans?" + urllib.parse.urlencode({"q": "table", "scene": "kitchen", "limit": 10, "offset": rnd.randrange(0, 200, 10)})
+        else:
+            path = "/api/v1/plans/%d" % rnd.randint(1, n_plans)
+        t = time.perf_counter()
+        conn.request("GET", path)
+        r = conn.getresponse()
+        r.read()
+        dt = time.perf_counter() - t
+        with lock:
+            lat.append(dt)
+            if r.status != 200:
+                errors[0] += 1
+    conn.close()
 start = time.perf_counter()
 ts = [threading.Thread(target=drive, args=(k, total // threads)) for k in range(threads)]
 [t.start() for t in ts]; [t.join() for t in ts]
@@ -83,7 +88,7 @@ def fill(url: str, n: int, seed: int = 7) -> None:
 
 
 def run(as_json: bool = False, plans: int = 10_000, requests: int = 6000, threads: int = 4,
-        seconds: float = 30.0, api_workers: int = 1) -> dict:
+        seconds: float = 30.0, api_workers: int = 2) -> dict:
     with tempfile.TemporaryDirectory(prefix="cogito-bench-") as tmp:
         url = f"sqlite:///{Path(tmp) / 'bench.db'}"
         upgrade(url)

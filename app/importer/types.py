@@ -152,6 +152,7 @@ class ImportedStep:
     text: str
     instructions: tuple[Instr, ...] = ()
     section: str | None = None      # wikiHow method/part title, if any
+    missing_roles: tuple[tuple[str, ...], ...] = ()   # per instruction: required roles still unfilled
 
 
 @dataclass(frozen=True)

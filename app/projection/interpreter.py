@@ -245,6 +245,8 @@ class Interpreter:
             sim.belief.placing = self._held_first()
             pose = self.resolve(node.to, "navigate: where to")
             sim.belief.placing = None
+            if isinstance(pose, (tuple, list)) and len(pose) == 3:
+                pose = BasePose(*(float(v) for v in pose))
             if not isinstance(pose, BasePose):
                 raise F.DesignatorUnresolved(f"navigate: {node.to} is not a pose the base can go to ({pose!r})")
             return navigate(sim, pose.as_tuple(), n, t)

@@ -70,13 +70,17 @@ class Grid:
                 return best[1]
         return None
 
-    def line_free(self, a: tuple[float, float], b: tuple[float, float], keep_soft: bool = False) -> bool:
+    def line_free(self, a: tuple[float, float], b: tuple[float, float], keep_soft: bool = False,
+                  skip: float = 0.0) -> bool:
         """Every cell on the segment is free (and, with ``keep_soft``, no nearer to obstacles than
         the segment's ends or :data:`SOFT`, so shortcuts do not undo the soft inflation)."""
         n = max(2, int(math.dist(a, b) / (RESOLUTION * 0.5)) + 1)
         da, db = self.dist[self.cell(*a)], self.dist[self.cell(*b)]
+        length = math.dist(a, b)
         for k in range(n + 1):
             t = k / n
+            if t * length < skip:                 # the start itself may be a tight spot
+                continue
             i, j = self.cell(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t)
             if not self.is_free(i, j):
                 return False

@@ -164,7 +164,7 @@ def _dock(grid, path, goal, tight: bool) -> list:
         pre = (goal[0] - back * math.cos(goal[2]), goal[1] - back * math.sin(goal[2]))
         if math.dist(path[-2], goal[:2]) <= back + 1e-6 and not tight:
             break
-        if grid.is_free(*grid.cell(*pre)) and grid.line_free(path[-2], pre):
+        if grid.is_free(*grid.cell(*pre)) and grid.line_free(path[-2], pre, skip=0.25 if len(path) == 2 else 0.0):
             return path[:-1] + [pre, path[-1]]
     return path
 

@@ -1,0 +1,128 @@
+"""Formal instructions (paper 001, section 3.3): ``Instr`` -> ``ActionInstance`` in the ontology.
+
+Each instruction becomes an instance of its action concept (refined by what it acts on: putting
+dishes into a dishwasher is ``LoadingADishwasher``) with ``objectActedOn``, ``purposeOf-Generic``
+spatial relations from the ontology's preposition table, ``fromLocation``, ``deviceUsed``,
+amounts and a duration.  The completeness check asks the ontology which required roles are still
+unfilled; the failure check names why an instruction could not enter the knowledge base, with
+the paper's causes (missing WordNet entry, missing concept mapping).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Callable
+
+from app.importer.types import (ActionInstance, ImportFailure, Instr, Obj, ObjectInstance,
+                                SpatialRelation)
+
+GENERIC_TASK = "Event"      # the ontology's root of actions: a how-to whose title names no action
+
+
+@dataclass
+class InstanceRegistry:
+    """One instance per thing in a how-to: "the pot" in step 4 and step 5 is the same ``pot1``."""
+
+    objects: dict[tuple[str, str | None], ObjectInstance] = field(default_factory=dict)
+    counters: dict[str, int] = field(default_factory=dict)
+
+    def new_id(self, lemma: str) -> str:
+        base = re.sub(r"[^a-z0-9]", "", lemma.lower()) or "x"
+        self.counters[base] = self.counters.get(base, 0) + 1
+        return f"{base}{self.counters[base]}"
+
+    def instance(self, o: Obj) -> ObjectInstance:
+        part_of = None
+        for p in o.preps:
+            if p.word == "of" and p.objects:
+                part_of = self.instance(p.objects[0])
+        key = (o.noun.lemma, part_of.id if part_of else None)
+        if key not in self.objects:
+            self.objects[key] = ObjectInstance(
+                id=self.new_id(o.noun.lemma), concept=o.noun.concept, lemma=o.noun.lemma,
+                synset=o.noun.synset, properties=o.adjectives, part_of=part_of)
+        found = self.objects[key]
+        if o.coref:
+            return ObjectInstance(found.id, found.concept, found.lemma, found.synset, found.properties,
+                                  found.part_of, coref=True)
+        return found
+
+
+class FormalBuilder:
+    """Builds the ``actionSequence`` of a how-to against the ontology."""
+
+    def __init__(self, ontology, noun_concept: Callable[[str], str | None]) -> None:
+        self.onto = ontology
+        self.noun_concept = noun_concept      # concept of a modifier noun ("stove" of "stove top")
+        self.registry = InstanceRegistry()
+        self._action_counts: dict[str, int] = {}
+
+    def action_concept(self, ins: Instr) -> str | None:
+        concept = ins.action
+        if concept is None or not self.onto.has_class(concept):
+            return None
+        objects = [o.noun.concept for o in ins.objects]
+        objects += [self.noun_concept(a) for o in ins.objects for a in o.adjectives]
+        objects += [p.noun.concept for o in ins.objects for q in o.preps if q.word == "of" for p in q.objects]
+        goals = [o.noun.concept for p in ins.preps for o in p.objects]
+        goals += [self.noun_concept(a) for p in ins.preps for o in p.objects for a in o.adjectives]
+        return self.onto.refine_action(concept, objects, goals)
+
+    def action(self, ins: Instr, step_index: int, text: str) -> ActionInstance | None:
+        concept = self.action_concept(ins)
+        if concept is None:
+            return None
+        base = ins.verb.lemma.split("_")[0]
+        self._action_counts[base] = self._action_counts.get(base, 0) + 1
+        objects = tuple(self.registry.instance(o) for o in ins.objects)
+        figure = objects[0] if objects else None
+        purpose, source, instrument = [], [], []
+        for p in ins.preps:
+            spec = self.onto.preposition(p.word)
+            grounds = [self.registry.instance(o) for o in p.objects]
+            if spec is None or spec.kind in ("time",):
+                continue
+            if spec.kind == "source":
+                source += grounds
+            elif spec.kind == "instrument":
+                instrument += grounds
+            elif spec.relation is not None:
+                purpose += [SpatialRelation(spec.relation, p.word, figure, g) for g in grounds]
+        filled = {
+            "object": [o.concept for o in objects],
+            "goal": [r.ground.concept for r in purpose],
+            "source": [o.concept for o in source],
+            "instrument": [o.concept for o in instrument],
+            "amount": [None for _ in ins.quantities],
+            "duration": [None] if ins.time else [],
+            "condition": [None] if ins.condition else [],
+        }
+        return ActionInstance(
+            id=f"{base}{self._action_counts[base]}", concept=concept, verb=ins.verb,
+            object_acted_on=objects, purpose=tuple(purpose), from_location=tuple(source),
+            instrument=tuple(instrument), amounts=ins.quantities, duration=ins.time,
+            negated=ins.negated, condition=ins.condition,
+            missing_roles=self.onto.missing_roles(concept, filled), step_index=step_index, text=text)
+
+
+def failures_of(ins: Instr, step_index: int, text: str, has_concept: bool) -> list[ImportFailure]:
+    """Why ``ins`` cannot enter the knowledge base (empty when it can), as the paper counts."""
+    words = [ins.verb] + [o.noun for o in ins.objects] + [o.noun for p in ins.preps for o in p.objects]
+    no_entry = [w.lemma for w in words if not w.candidates]
+    if no_entry:
+        return [ImportFailure("missing_wordnet_entry", step_index, text, ", ".join(no_entry))]
+    unmapped = [w.lemma for w in words[1:] if w.concept is None]
+    if not has_concept:
+        unmapped.insert(0, ins.verb.lemma)
+    if unmapped:
+        return [ImportFailure("missing_concept_mapping", step_index, text, ", ".join(unmapped))]
+    return []
+
+
+def task_of(title_instructions: list[Instr], builder: FormalBuilder) -> tuple[str, tuple[ObjectInstance, ...]]:
+    """``methodForAction`` head from the title ("Set a Table" -> the concept of setting with table1)."""
+    for ins in title_instructions:
+        concept = builder.action_concept(ins)
+        if concept is not None:
+            return concept, tuple(builder.registry.instance(o) for o in ins.objects)
+    return GENERIC_TASK, ()

@@ -1,0 +1,131 @@
+"""The importer's front door: URL / HTML / text -> ``FormalHowTo``.
+
+fetch -> extract steps -> parse -> word senses -> formal instructions.  Models (spaCy, WordNet,
+the ontology) are loaded once per process by :func:`get_importer`.
+
+What text of a step is parsed: the step's own text -- for wikiHow the bold summary, which is the
+command; the detail sentences after it are mostly advice and explanations, so they are read only
+when the summary gives no command ("Lay out the silverware." vs "Silverware goes ...").
+"""
+from __future__ import annotations
+
+import functools
+import hashlib
+from dataclasses import dataclass
+
+from app.importer.errors import ImporterError, NoInstructionsError
+from app.importer.formal import FormalBuilder, failures_of, task_of
+from app.importer.parse import DEFAULT_MODEL, SemanticParser, load_pipeline
+from app.importer.types import FormalHowTo, ImportedStep, ImportFailure, Instr, Obj
+
+
+@dataclass(frozen=True)
+class StepText:
+    text: str
+    section: str | None = None
+    details: tuple[str, ...] = ()
+
+
+class Importer:
+    """Everything loaded once: the spaCy pipeline, WordNet, the ontology and the concept mapping."""
+
+    def __init__(self, model: str = DEFAULT_MODEL, counts=None) -> None:
+        from app.importer.lexicon import Lexicon
+        from app.importer.senses import SenseDisambiguator
+        from app.kb.disambiguation_data import disambiguation_stats
+        from app.kb.mapping import load_mapping
+        from app.kb.ontology import load_ontology
+        from app.kb.wordnet import get_wordnet
+
+        try:
+            nlp = load_pipeline(model)
+        except OSError as exc:
+            raise ImporterError(f"spaCy model {model!r} is not installed: {exc}") from exc
+        wordnet = get_wordnet()
+        self.ontology = load_ontology()
+        self.parser = SemanticParser(nlp, Lexicon(wordnet))
+        self.senses = SenseDisambiguator(wordnet, load_mapping(), self.ontology, disambiguation_stats(), counts)
+
+    def _instructions(self, text: str, ante: Obj | None) -> tuple[tuple[Instr, ...], Obj | None]:
+        parsed = self.parser.parse_step(text, ante)
+        annotated = tuple(self.senses.annotate(i) for i in parsed.instructions)
+        return tuple(i for i in annotated if self.senses.is_command(i)), parsed.antecedent
+
+    def import_steps(self, title: str, steps: list[StepText], source: str | None = None,
+                     *, require_instructions: bool = True) -> FormalHowTo:
+        builder = FormalBuilder(self.ontology, lambda lemma: self.senses.noun(lemma).concept)
+        title_instr, _ = self._instructions(_title_command(title), None)
+        task, task_args = task_of(list(title_instr), builder)
+        imported, actions, failures = [], [], []
+        ante: Obj | None = None
+        for index, step in enumerate(steps, start=1):
+            instrs, ante = self._instructions(step.text, ante)
+            for detail in step.details if not instrs else ():
+                instrs, ante = self._instructions(detail, ante)
+                if instrs:
+                    break
+            missing = []
+            for ins in instrs:
+                action = builder.action(ins, index, step.text)
+                failures += failures_of(ins, index, step.text, action is not None)
+                missing.append(action.missing_roles if action is not None else ())
+                if action is not None:
+                    actions.append(action)
+            imported.append(ImportedStep(index, step.text, instrs, step.section, tuple(missing)))
+        if require_instructions and not any(s.instructions for s in imported):
+            raise NoInstructionsError(f"no English instruction found in {len(steps)} step(s) of {title!r}")
+        return FormalHowTo(title=title, task=task, task_args=task_args, actions=tuple(actions),
+                           steps=tuple(imported), failures=tuple(failures), source=source)
+
+
+def _title_command(title: str) -> str:
+    """"How to Set a Table" -> "Set a Table" (the title is parsed like a step)."""
+    low = title.strip()
+    for prefix in ("how to ", "how do i ", "how to: "):
+        if low.lower().startswith(prefix):
+            return low[len(prefix):]
+    return low
+
+
+@functools.lru_cache(maxsize=2)
+def get_importer(model: str = DEFAULT_MODEL) -> Importer:
+    return Importer(model)
+
+
+def import_text(text: str, title: str | None = None, *, model: str = DEFAULT_MODEL) -> FormalHowTo:
+    """Plain text: one step per line or a numbered list."""
+    from app.importer.extract import steps_from_text
+
+    if not isinstance(text, str):
+        raise ImporterError("the how-to text must be a string")
+    doc = steps_from_text(text, title)
+    source = "text:" + hashlib.sha256(text.encode("utf-8", "replace")).hexdigest()
+    return get_importer(model).import_steps(doc.title, _steps(doc), source)
+
+
+def import_html(html: str, url: str | None = None, *, model: str = DEFAULT_MODEL) -> FormalHowTo:
+    """A saved or fetched page: schema.org HowTo/Recipe, wikiHow, or a generic ordered list."""
+    from app.importer.extract import extract_steps
+
+    doc = extract_steps(html, url)
+    return get_importer(model).import_steps(doc.title, _steps(doc), url or doc.source)
+
+
+def import_url(url: str, *, allow_hosts=frozenset(), timeout_connect: float = 5.0, timeout_read: float = 15.0,
+               max_bytes: int = 5_000_000, max_redirects: int = 5, model: str = DEFAULT_MODEL) -> FormalHowTo:
+    """Fetch ``url`` (with the SSRF guard and limits of ``fetch.py``) and import the page."""
+    from app.importer.fetch import FetchLimits, fetch
+
+    limits = FetchLimits(connect_timeout=timeout_connect, read_timeout=timeout_read, max_bytes=max_bytes,
+                         max_redirects=max_redirects, allow_hosts=frozenset(allow_hosts))
+    page = fetch(url, limits)
+    if page.content_type.startswith("text/plain"):
+        return import_text(page.text, model=model)
+    return import_html(page.text, page.final_url, model=model)
+
+
+def _steps(doc) -> list[StepText]:
+    return [StepText(s.text, s.section, s.details) for s in doc.steps]
+
+
+__all__ = ["Importer", "ImportFailure", "get_importer", "import_html", "import_text", "import_url"]
