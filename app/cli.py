@@ -94,6 +94,66 @@ def worker(workers: Optional[int] = typer.Option(None, min=1, help="worker proce
 
 # --- import (importer) -------------------------------------------------------------------
 
+
+@app.command("import")
+def import_cmd(source: str = typer.Argument(..., help="a URL (http:// or https://) or a FILE: .html/.htm is a "
+                                                      "saved page, anything else plain text (one step per line)"),
+               as_json: bool = typer.Option(False, "--json", help="print the instructions in the gold file's fields")) -> None:
+    """Import a how-to and print its formal instructions (methodForAction / actionSequence)."""
+    from app.importer.errors import ImporterError
+    from app.importer.render import howto_json, render_howto
+    from app.importer.service import import_html, import_text, import_url
+
+    settings = _settings()
+    try:
+        if source.startswith(("http://", "https://")):
+            formal = import_url(source, allow_hosts=settings.allow_hosts, timeout_connect=settings.fetch_timeout_connect,
+                                timeout_read=settings.fetch_timeout_read, max_bytes=settings.fetch_max_bytes,
+                                max_redirects=settings.fetch_max_redirects, model=settings.spacy_model)
+        else:
+            path = Path(source)
+            if not path.is_file():
+                _fail(f"no such file: {source} (give a file or an http:// or https:// URL)")
+            text = path.read_bytes().decode("utf-8", errors="replace")
+            if path.suffix.lower() in (".html", ".htm"):
+                formal = import_html(text, str(path), model=settings.spacy_model)
+            else:
+                formal = import_text(text, model=settings.spacy_model)
+    except ImporterError as err:
+        _fail(str(err))
+    if as_json:
+        _print_json(howto_json(formal))
+    else:
+        typer.echo(render_howto(formal))
+
+
+@eval_app.command("import")
+def eval_import(gold: Path = typer.Option(..., "--gold", help="gold file (JSON Lines, eval/GOLD_FORMAT.md)"),
+                as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
+                cross_validate: bool = typer.Option(False, "--cv", help="leave-one-how-to-out: learn word senses "
+                                                                        "from the other how-tos of the file")) -> None:
+    """Score the importer against a gold file: the paper's Tables 2/3 and Fig. 15, plus word senses."""
+    from app.importer import evaluate as ev
+    from app.importer.errors import ImporterError
+    from app.importer.render import print_report
+
+    try:
+        report = ev.cross_validate(gold) if cross_validate else ev.evaluate(gold)
+    except ImporterError as err:
+        _fail(str(err))
+    if as_json:
+        _print_json(report.to_json())
+    else:
+        print_report(report)
+
+
+@bench_app.command("import")
+def bench_import(as_json: bool = typer.Option(False, "--json", help="print one JSON object")) -> None:
+    """Importer speed: a 12-step how-to after warm-up, start-up with models loaded, peak memory."""
+    from app.bench.importer import run
+
+    run(as_json)
+
 # --- probcog -----------------------------------------------------------------------------
 
 

@@ -241,3 +241,22 @@ def evaluate(gold_path: str | Path, importer=None) -> ImportReport:
 
     records = read_gold(gold_path)
     return score(records, predict(records, importer or get_importer()))
+
+
+def cross_validate(gold_path: str | Path, importer=None) -> ImportReport:
+    """Leave-one-how-to-out: the sense counts are learned from the *other* how-tos of the file, so
+    every how-to is scored as unseen text (the honest estimate of a trained disambiguator)."""
+    from app.importer.senses import train
+    from app.importer.service import get_importer
+
+    importer = importer or get_importer()
+    records = read_gold(gold_path)
+    saved = importer.senses.counts
+    predicted: dict[tuple[str, int], list[dict]] = {}
+    try:
+        for howto in dict.fromkeys(r["howto"] for r in records):
+            importer.senses.use_counts(train(r for r in records if r["howto"] != howto))
+            predicted.update(predict([r for r in records if r["howto"] == howto], importer))
+    finally:
+        importer.senses.use_counts(saved)
+    return score(records, predicted)

@@ -51,22 +51,14 @@ class InstanceRegistry:
 class FormalBuilder:
     """Builds the ``actionSequence`` of a how-to against the ontology."""
 
-    def __init__(self, ontology, noun_concept: Callable[[str], str | None]) -> None:
+    def __init__(self, ontology) -> None:
         self.onto = ontology
-        self.noun_concept = noun_concept      # concept of a modifier noun ("stove" of "stove top")
         self.registry = InstanceRegistry()
         self._action_counts: dict[str, int] = {}
 
     def action_concept(self, ins: Instr) -> str | None:
-        concept = ins.action
-        if concept is None or not self.onto.has_class(concept):
-            return None
-        objects = [o.noun.concept for o in ins.objects]
-        objects += [self.noun_concept(a) for o in ins.objects for a in o.adjectives]
-        objects += [p.noun.concept for o in ins.objects for q in o.preps if q.word == "of" for p in q.objects]
-        goals = [o.noun.concept for p in ins.preps for o in p.objects]
-        goals += [self.noun_concept(a) for p in ins.preps for o in p.objects for a in o.adjectives]
-        return self.onto.refine_action(concept, objects, goals)
+        """The instruction's (already refined) action concept, if the ontology knows it."""
+        return ins.action if ins.action is not None and self.onto.has_class(ins.action) else None
 
     def action(self, ins: Instr, step_index: int, text: str) -> ActionInstance | None:
         concept = self.action_concept(ins)
@@ -103,6 +95,21 @@ class FormalBuilder:
             instrument=tuple(instrument), amounts=ins.quantities, duration=ins.time,
             negated=ins.negated, condition=ins.condition,
             missing_roles=self.onto.missing_roles(concept, filled), step_index=step_index, text=text)
+
+
+def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | None]) -> str | None:
+    """The action concept the objects and goals call for: putting dishes into a dishwasher is
+    ``LoadingADishwasher``; turning on a kettle (or the top of a stove) ``TurningOnHeatingDevice``.
+    Noun modifiers count as the whole they name ("stove" of "stove top")."""
+    concept = ins.action
+    if concept is None or not ontology.has_class(concept):
+        return None
+    objects = [o.noun.concept for o in ins.objects]
+    objects += [noun_concept(a) for o in ins.objects for a in o.adjectives]
+    objects += [p.noun.concept for o in ins.objects for q in o.preps if q.word == "of" for p in q.objects]
+    goals = [o.noun.concept for p in ins.preps for o in p.objects]
+    goals += [noun_concept(a) for p in ins.preps for o in p.objects for a in o.adjectives]
+    return ontology.refine_action(concept, objects, goals)
 
 
 def failures_of(ins: Instr, step_index: int, text: str, has_concept: bool) -> list[ImportFailure]:

@@ -63,6 +63,17 @@ class Lexicon:
     def _physical_compound(self, lemma: str) -> bool:
         return "_" in lemma and any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
 
+    def adjective_like(self, tok: Token) -> bool:
+        """A bare word the tagger took for a noun that WordNet knows mostly as an adjective."""
+        if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in tok.children):
+            return False
+        word = tok.lower_
+        return len(self.wn.synsets(word, "a")) + len(self.wn.synsets(word, "s")) > len(self.wn.synsets(word, "n"))
+
+    def is_substance(self, lemma: str) -> bool:
+        names = self.lexnames(self.noun_lemma(lemma), top=1)
+        return bool(names) and names[0] in ("noun.substance", "noun.food")
+
     def lexnames(self, lemma: str, pos: str = "n", top: int = 3) -> list[str]:
         return [s.lexname() for s in self.wn.synsets(lemma, pos)[:top]]
 

@@ -32,7 +32,9 @@ _WORDLIKE = re.compile(r"[A-Za-z][A-Za-z' -]*")
 _PRONOUNS = {"it", "them"}
 _SUBJECTS = {"nsubj", "nsubjpass", "csubj", "csubjpass", "expl"}
 _MODALS = {"to", "can", "could", "should", "will", "would", "may", "might", "must", "shall"}
-_CONDITION_MARKS = {"if", "when", "once", "until", "after", "before", "as", "while", "whenever", "unless"}
+_CONDITION_MARKS = {"if", "when", "once", "until", "after", "before", "as", "while", "whenever", "unless",
+                    "for"}   # "wait for the water to boil"
+_CAUSATIVES = {"let", "allow", "leave", "have", "make", "keep"}   # "let them cool for 5 minutes"
 _PARTICLE_PREPS = {"on", "off"}     # "turn on the stove": a particle the parser took for a preposition
 _NEXT_HEADS = {"next", "close", "near", "adjacent"}
 _ADVERB_PARTICLES = {"away", "out", "up", "down", "back", "aside", "over", "off", "in"}
@@ -92,7 +94,10 @@ class SemanticParser:
     # --- public ---------------------------------------------------------------------------
 
     def parse_step(self, text: str, antecedent: Obj | None = None) -> StepParse:
-        main, asides = _split_parentheticals(text)
+        # temperatures ("to 400 degrees F (200 degrees C)") derail the parse: read them off the text,
+        # blank them out (offsets stay) and give them to the instruction they follow
+        text, temperatures = Q.blank_temperatures(text)
+        main, asides, removed = _split_parentheticals(text)
         built: list[_Instr] = []
         ante = antecedent
         doc = self._doc(main)
@@ -101,6 +106,10 @@ class SemanticParser:
         for offset, aside in asides:
             ante = self._aside(aside, offset, doc, built, ante)
         built.sort(key=lambda b: b.offset)
+        for offset, amount in temperatures:
+            host = [b for b in built if _original_offset(b.offset, removed) < offset]
+            if host:
+                host[-1].quantities.append(amount)
         return StepParse(tuple(b.freeze() for b in built), ante)
 
     # --- document preparation -------------------------------------------------------------
@@ -123,8 +132,11 @@ class SemanticParser:
         return doc
 
     def _is_compound(self, span: Span) -> bool:
-        if not all(t.is_alpha for t in span) or span[-1].pos_ in ("DET", "ADP", "PRON", "AUX", "CCONJ", "PART"):
+        if not all(t.is_alpha for t in span) or span[-1].pos_ in ("DET", "ADP", "PRON", "CCONJ", "PART"):
             return False
+        after = span.doc[span.end] if span.end < len(span.doc) else None
+        if span[-1].pos_ == "AUX" and after is not None and after.pos_ in ("VERB", "AUX", "PART", "ADV"):
+            return False    # "the oil can be heated" is no oil can; "take the coffee can out" is one
         if any(t.pos_ not in ("NOUN", "PROPN", "ADJ", "VERB") for t in span[:-1]):
             return False
         if span[0].i == span.sent.start and span[0].tag_ == "VB":   # the imperative verb itself
@@ -217,11 +229,22 @@ class SemanticParser:
         if not dobjs and not particles:
             for p in prep_toks:
                 phrasal = f"{lemma}_{p.lower_}"
-                if p.lower_ in _PARTICLE_PREPS and self.lex.has_verb(phrasal):
-                    lemma = phrasal
-                    dobjs = [c for c in p.children if c.dep_ == "pobj"]
+                pobjs = [c for c in p.children if c.dep_ == "pobj"]
+                amount = any(Q.unit_of(c) or Q.glued(c) or Q.count_of(c) for c in pobjs)
+                if (p.lower_ in _PARTICLE_PREPS and self.lex.has_verb(phrasal)) or (p.lower_ in ("in", "up") and amount):
+                    # "turn on the stove"; "stir in a pinch of salt" (an amount is no place)
+                    lemma = phrasal if self.lex.has_verb(phrasal) else lemma
+                    dobjs = pobjs
                     prep_toks.remove(p)
                     break
+        complement = None
+        if not dobjs and lemma in _CAUSATIVES:
+            # "let the dough rest for an hour": the dough is what the instruction is about
+            complement = next((c for c in verb.children if c.dep_ in ("ccomp", "xcomp")
+                               and any(s.dep_ == "nsubj" for s in c.children)), None)
+            if complement is not None:
+                dobjs = [s for s in complement.children if s.dep_ == "nsubj"]
+                prep_toks += [p for p in complement.children if p.dep_ == "prep"]
         if not dobjs:
             dobjs = [c for c in verb.children if c.dep_ in ("npadvmod", "attr", "oprd")
                      and c.pos_ in ("NOUN", "PROPN") and Q.duration(c) is None and c.i > verb.i]
@@ -232,6 +255,8 @@ class SemanticParser:
         # the direct objects
         for d in dobjs:
             for tok in _coordinated(d):
+                if self.lex.adjective_like(tok):
+                    continue        # "leave whole": an object complement, not a thing acted on
                 obj, qtoks = self._obj(tok, self._antecedent(tok, prior, ante))
                 if obj is None:
                     continue
@@ -262,7 +287,6 @@ class SemanticParser:
         level = Q.fill_level(span)
         if level is not None:
             b.quantities.append(level)
-        b.quantities.extend(Q.temperatures(" ".join(t.text for t in span)))
         return b
 
     def _add_prep(self, b: _Instr, p: Token, ante: Obj | None) -> None:
@@ -287,6 +311,14 @@ class SemanticParser:
         if objs:
             b.preps.append((word, objs))
             b.last_arg = (landmarks[0].i, objs)
+        for lm in landmarks:
+            stuff = _content(lm)
+            if self.lex.is_substance(stuff.lemma_.lower()):
+                # "with a pinch of soda in a small pan to a boil": a substance has no place of its own
+                # in an instruction; the place and the goal belong to the action
+                for q in stuff.children:
+                    if q.dep_ == "prep" and q.lower_ != "of":
+                        self._add_prep(b, q, ante)
 
     def _prep_parts(self, p: Token) -> tuple[str, list[Token], str]:
         """(preposition, landmark tokens, kind) with complex prepositions joined: "in front of"."""
@@ -409,18 +441,24 @@ class SemanticParser:
         return ante
 
 
-def _split_parentheticals(text: str) -> tuple[str, list[tuple[int, str]]]:
-    """The text without its "(...)" asides, and each aside with its offset in that text."""
-    out, asides, pos, shift = [], [], 0, 0
+def _split_parentheticals(text: str) -> tuple[str, list[tuple[int, str]], list[tuple[int, int]]]:
+    """The text without its "(...)" asides, each aside with its offset in that text, and the
+    removed spans as (offset in the new text, characters removed)."""
+    out, asides, removed, pos, shift = [], [], [], 0, 0
     for m in _PAREN.finditer(text):
         out.append(text[pos:m.start()])
         offset = m.start() - shift
         asides.append((offset, m.group(1).strip()))
+        removed.append((offset, m.end() - m.start() - 1))
         shift += m.end() - m.start() - 1
         out.append(" ")
         pos = m.end()
     out.append(text[pos:])
-    return re.sub(r" +([,.;:])", r"\1", "".join(out)), [(o, a) for o, a in asides if a]
+    return "".join(out), [(o, a) for o, a in asides if a], removed
+
+
+def _original_offset(offset: int, removed: list[tuple[int, int]]) -> int:
+    return offset + sum(n for at, n in removed if at < offset)
 
 
 def _coordinated(tok: Token) -> list[Token]:
@@ -435,6 +473,17 @@ def _coordinated(tok: Token) -> list[Token]:
             elif c.dep_ == "nmod" and c.i < t.i and any(g.dep_ == "conj" for g in c.children):
                 stack.append(c)    # "butter, jelly, jam, cheese spread": a list the parser hung as nmod
     return sorted(out, key=lambda t: t.i)
+
+
+def _content(tok: Token) -> Token:
+    """The stuff an amount phrase is about: "a pinch of baking soda" -> "baking soda"."""
+    for _ in range(4):
+        of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None) if of is not None else None
+        if inner is None or not (Q.unit_of(tok) or Q.glued(tok) or Q.number_value(tok) is not None):
+            return tok
+        tok = inner
+    return tok
 
 
 def _modifies_landmark(goal: Token, p: Token) -> bool:

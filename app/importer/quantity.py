@@ -82,7 +82,8 @@ def glued(tok: Token) -> Quant | None:
 
 def count_of(noun: Token, allow_article: bool = False) -> tuple[float, float | None] | None:
     """The number (or range) modifying a noun: "3 tea bags", "1 to 2 teaspoons", "3 or 4", "10-15"."""
-    for child in noun.children:
+    children = sorted(noun.children, key=lambda c: c.dep_ == "det")   # "a few drops": "few" first
+    for child in children:
         if child.dep_ not in ("nummod", "quantmod", "det", "amod", "compound") or child.i > noun.i:
             continue
         if m := _RANGE.match(child.lower_):
@@ -119,14 +120,22 @@ def fill_level(tokens: list[Token]) -> Quant | None:
     return None
 
 
-def temperatures(text: str) -> tuple[Quant, ...]:
-    """"350 degrees F (175 degrees C)" gives two entries, as the gold format asks."""
+def blank_temperatures(text: str) -> tuple[str, list[tuple[int, Quant]]]:
+    """Replace each temperature (with a leading "to"/"at") by spaces; return the temperatures
+    with their offsets -- "Preheat the oven to 350 degrees F (175 degrees C)" gives two."""
     found = []
     for m in _TEMPERATURE.finditer(text):
         value, scale = (m.group(1), m.group(2)) if m.group(1) else (m.group(3), m.group(4))
         unit = "fahrenheit" if scale.lower().startswith("f") else "celsius"
-        found.append(Quant(float(value), unit))
-    return tuple(found)
+        found.append((m.start(), m.end(), Quant(float(value), unit)))
+    if not found:
+        return text, []
+    chars = list(text)
+    for start, end, _ in found:
+        lead = re.search(r"\b(?:to|at)\s+$", text[:start])
+        for i in range(lead.start() if lead else start, end):
+            chars[i] = " "
+    return "".join(chars), [(start, q) for start, _, q in found]
 
 
 def duration(noun: Token) -> Quant | None:

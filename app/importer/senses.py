@@ -16,6 +16,7 @@ to its objects.  A candidate sense is scored by
 from __future__ import annotations
 
 import json
+import re
 from collections import defaultdict
 from dataclasses import replace
 from pathlib import Path
@@ -26,6 +27,7 @@ from app.importer.types import Instr, Obj, Prep, Word
 COUNTS_PATH = Path(__file__).with_name("data") / "sense_counts.json"
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
 _W_LEARNED, _W_MAPPED, _W_PREP, _W_RANGE = 3.0, 1.5, 1.0, 0.6
+_ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence
 
 
 class SenseCounts:
@@ -83,6 +85,11 @@ class SenseDisambiguator:
         self.counts = counts if counts is not None else SenseCounts.load()
         self._noun_cache: dict[str, Word] = {}
 
+    def use_counts(self, counts: SenseCounts) -> None:
+        """Switch to other learned counts (cross-validation); cached noun senses are dropped."""
+        self.counts = counts
+        self._noun_cache.clear()
+
     # --- nouns ----------------------------------------------------------------------------
 
     def concept(self, synset: str | None) -> str | None:
@@ -110,7 +117,27 @@ class SenseDisambiguator:
         return word
 
     def obj(self, o: Obj) -> Obj:
-        return replace(o, noun=self.noun(o.noun.lemma), preps=tuple(self.prep(p) for p in o.preps))
+        noun = self.noun(o.noun.lemma)
+        if o.adjectives and noun.synset:
+            noun = replace(noun, concept=self._concept_for_modifiers(noun, o.adjectives))
+        return replace(o, noun=noun, preps=tuple(self.prep(p) for p in o.preps))
+
+    def _concept_for_modifiers(self, noun: Word, modifiers: tuple[str, ...]) -> str | None:
+        """Among the concepts of a synset, the one the modifiers ask for: a "dishwasher rack" is a
+        RackOfDishwasher, an "oven rack" or a "drying rack" is not (it names another whole)."""
+        concepts = [c for c in self.mapping.concepts_for_synset(noun.synset) if self.onto.has_class(c)]
+        if len(concepts) < 2:
+            return noun.concept
+        words = {c: [w.lower() for w in re.findall(r"[A-Z][a-z]+", c)] for c in concepts}
+        wanted = {m for mod in modifiers for m in mod.split("_")}
+        for c in concepts:
+            if wanted & set(words[c]):
+                return c
+        head = set(noun.lemma.split("_"))
+        for c in concepts:
+            if not any(w not in head and self.onto.has_class(w.capitalize()) for w in words[c]):
+                return c
+        return noun.concept
 
     def prep(self, p: Prep) -> Prep:
         return replace(p, objects=tuple(self.obj(o) for o in p.objects))
@@ -145,11 +172,17 @@ class SenseDisambiguator:
         return None
 
     def _prep_fit(self, concept: str, preps: list[str]) -> float:
+        # P(preposition | action), smoothed towards the overall P(preposition): an action the
+        # statistics never saw gets the base rate, a seen one its own evidence
         counts = self.stats.preposition_counts(concept)
         total = sum(counts.values())
-        if not total:
-            return 0.0
-        return sum((counts.get(p, 0) + 0.1) / (total + 1.0) for p in preps) / len(preps)
+        return sum((counts.get(p, 0) + _ALPHA * self._base_rate(p)) / (total + _ALPHA) for p in preps) / len(preps)
+
+    def _base_rate(self, prep: str) -> float:
+        totals, n = self.stats.preposition_totals, max(self.stats.instructions, 1)
+        if prep == "":
+            return max(n - sum(totals.values()), 1) / n
+        return max(totals.get(prep, 0), 0.5) / n
 
     def _range_fit(self, concept: str, object_concepts: list[str]) -> float:
         if not object_concepts or "objectActedOn" not in self.onto.required_roles(concept):
@@ -171,7 +204,27 @@ class SenseDisambiguator:
         "Remember that ...")."""
         if not ins.verb.candidates:
             return False
+        top = self.wn.synset(ins.verb.candidates[0])
+        if top.lexname() in ("verb.emotion", "verb.cognition") and not ins.objects and not ins.preps:
+            return False
         if any(self._action_concept(c) for c in ins.verb.candidates[:3]):
             return True
-        top = self.wn.synset(ins.verb.candidates[0])
         return top.lexname() not in _MENTAL
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``."""
+    import sys
+
+    from app.importer.evaluate import read_gold
+
+    paths = argv if argv is not None else sys.argv[1:]
+    counts = SenseCounts()
+    for path in paths:
+        counts = train(read_gold(path), counts)
+    counts.save()
+    print(f"{COUNTS_PATH}: {len(counts.verb)} verbs, {len(counts.noun)} nouns")
+
+
+if __name__ == "__main__":
+    main()

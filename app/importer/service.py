@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import functools
 import hashlib
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from app.importer.errors import ImporterError, NoInstructionsError
-from app.importer.formal import FormalBuilder, failures_of, task_of
+from app.importer.formal import FormalBuilder, failures_of, refined_action, task_of
 from app.importer.parse import DEFAULT_MODEL, SemanticParser, load_pipeline
 from app.importer.types import FormalHowTo, ImportedStep, ImportFailure, Instr, Obj
 
@@ -48,12 +48,17 @@ class Importer:
 
     def _instructions(self, text: str, ante: Obj | None) -> tuple[tuple[Instr, ...], Obj | None]:
         parsed = self.parser.parse_step(text, ante)
-        annotated = tuple(self.senses.annotate(i) for i in parsed.instructions)
-        return tuple(i for i in annotated if self.senses.is_command(i)), parsed.antecedent
+        annotated = [self.senses.annotate(i) for i in parsed.instructions]
+        kept = tuple(replace(i, action=refined_action(self.ontology, i, self._noun_concept))
+                     for i in annotated if self.senses.is_command(i))
+        return kept, parsed.antecedent
+
+    def _noun_concept(self, lemma: str) -> str | None:
+        return self.senses.noun(lemma).concept
 
     def import_steps(self, title: str, steps: list[StepText], source: str | None = None,
                      *, require_instructions: bool = True) -> FormalHowTo:
-        builder = FormalBuilder(self.ontology, lambda lemma: self.senses.noun(lemma).concept)
+        builder = FormalBuilder(self.ontology)
         title_instr, _ = self._instructions(_title_command(title), None)
         task, task_args = task_of(list(title_instr), builder)
         imported, actions, failures = [], [], []

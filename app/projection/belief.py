@@ -11,9 +11,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 
 from app.projection import furniture as fz
-from app.projection.kbview import is_a
+from app.projection.kbview import ObjectGeometry, is_a
 from app.projection.layout import Layout, object_shape
-from app.projection.kbview import ObjectGeometry
 from app.projection.shapes2d import Rect, Shape
 
 ARMS = ("left", "right")

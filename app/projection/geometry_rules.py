@@ -96,6 +96,8 @@ def approach_directions(belief: BeliefState, around: str | None, x: float, y: fl
         return [a * math.pi / 2 for a in range(4)]
     f = belief.furniture[around]
     front = math.atan2(-math.cos(f.yaw), math.sin(f.yaw))
+    if f.kind == "chair":                       # a chair is handled from behind its backrest
+        return [front + math.pi, front + math.pi / 2, front - math.pi / 2]
     if f.kind != "table":
         return [front]
     r = fz.footprint(f)
@@ -115,6 +117,8 @@ def moving_obstacles(belief: BeliefState, around: str | None) -> tuple[tuple[str
 def base_poses(belief: BeliefState, robot: RobotModel, point: tuple[float, float, float], around: str | None,
                purpose: str = "reach") -> tuple[BasePose, ...]:
     obstacles = belief.obstacles() + moving_obstacles(belief, around)
+    if around in belief.furniture and around not in belief.known_furniture:     # do not stand on a chair
+        obstacles += ((around, fz.footprint(belief.furniture[around])),)
     dirs = tuple(approach_directions(belief, around, point[0], point[1]))
     key = tuple(round(v, 3) for v in point)
     poses = _poses(robot, key, dirs, obstacles, belief.spec.bounds, purpose)

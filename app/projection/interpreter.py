@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 
-from app.planlib.designators import Designator, LocationDesig, Missing, ObjectDesig, Var
+from app.planlib.designators import Designator, Missing, ObjectDesig, Var
 from app.planlib.errors import NoSolution
 from app.planlib.plan import (Close, Detect, Fill, Flip, ForEach, Goal, LikelyLet, Navigate, Node, Open, Par,
                               PickUp, Pour, Primitive, PutDown, Seq, Stir, TryInOrder, TurnOff, TurnOn, Wait,
@@ -22,6 +22,7 @@ from app.planlib.tree import Plan, substitute_node
 from app.projection import failures as F
 from app.projection import pm_devices as dev
 from app.projection.errors import PlanInputError
+from app.projection.pm_furniture import grab, release
 from app.projection.pm_manipulation import pick_up, put_down
 from app.projection.pm_navigation import navigate
 from app.projection.pm_perception import perceive, perceive_furniture
@@ -71,6 +72,8 @@ class Interpreter:
         self.scopes: list[dict[str, Resolution]] = []
         self.stack: list[str] = []
         self._order = 0
+        self._fail_time = 0.0     # when the failure being propagated was noticed
+        self._prim_start = 0.0    # when the last primitive actually started (after waiting for resources)
 
     # --- running ---------------------------------------------------------------------------
     def run(self) -> tuple[float, str | None]:
@@ -97,10 +100,8 @@ class Interpreter:
         self._log(node, self._start_of(node, start), end, parent, "succeeded", None, order)
         return end
 
-    _fail_time = 0.0
-
     def _start_of(self, node: Node, t: float) -> float:
-        return getattr(self, "_prim_start", t) if isinstance(node, Primitive) else t
+        return self._prim_start if isinstance(node, Primitive) else t
 
     def _log(self, node: Node, start: float, end: float, parent, outcome: str, exc, order: int) -> None:
         kind = node.verb if isinstance(node, Primitive) else node.kind
@@ -170,8 +171,10 @@ class Interpreter:
 
     def _for_each(self, node: ForEach, t: float) -> float:
         items = node.items
-        if isinstance(items, ObjectDesig):
-            items = tuple(s.value for s in self.sim.registry.resolve(items, self.sim.belief))
+        if isinstance(items, ObjectDesig):           # (all objects ...): one named designator per match
+            found = dict.fromkeys(s.value for s in self.sim.registry.resolve(items, self.sim.belief))
+            items = tuple(ObjectDesig((("type", self.sim.belief.object_type(o)), ("name", o)), quantifier="the",
+                                      ref=o) for o in found if isinstance(o, str))
         if not isinstance(items, tuple):
             self._fail_time = t
             raise F.DesignatorUnresolved(f"for-each {node.id}: items {items} are not bound")
@@ -258,6 +261,8 @@ class Interpreter:
             return perceive(sim, obj, n, t, ref)
         if isinstance(node, PickUp):
             obj = self._obj(node.obj, "pick-up: what")
+            if obj in sim.belief.furniture:
+                return grab(sim, obj, n, t, node.obj.ref if isinstance(node.obj, Designator) else None)
             return pick_up(sim, obj, _arm(node.arm), n, t, node.obj.ref if isinstance(node.obj, Designator) else None)
         if isinstance(node, PutDown):
             obj = self._obj(node.obj, "put-down: what")
@@ -268,6 +273,8 @@ class Interpreter:
                 place = explicit_placement(sim, place)
             if not isinstance(place, Placement):
                 raise F.DesignatorUnresolved(f"put-down: {node.at} is not a placement ({place!r})")
+            if obj in sim.belief.furniture:
+                return release(sim, obj, place, n, t)
             end = put_down(sim, obj, place, _arm(node.arm), n, t)
             sim.belief.placed.add(obj)
             return end

@@ -18,11 +18,13 @@ from functools import lru_cache
 from app.planlib.designators import Designator, LocationDesig, ObjectDesig
 from app.planlib.resolution import RuleRegistry
 from app.planlib.rules import builtin_registry
+from app.projection import furniture as fz
 from app.projection import geometry_rules as G
 from app.projection.belief import BeliefState
 from app.projection.kbview import is_a
 from app.projection.placement import Placement
 from app.projection.robot import RobotModel
+from app.projection.shapes2d import Circle, contains_point, intersects
 
 GAP = 0.02          # m between neighbouring items of a place setting
 EDGE_GAP = 0.03     # m between the table edge and an item placed in front of a chair
@@ -37,6 +39,8 @@ ON = ("on-Physical", "on-UnderspecifiedSurface", "covers-Generic")
 IN = ("in-ContGeneric", "in-UnderspecifiedContainer")
 AT = ("to-UnderspecifiedLocation", "at-UnderspecifiedLocation", "place-setting-of")
 SKIP_KEYS = {"frame"}
+#: object designator keys that are not symbolic properties to compare (as in planlib's rule)
+NOT_CHECKED = frozenset({"type", "lemma", "name", "property", "part-of", "for", "in", "on", "at"})
 
 
 def _entities(reg: RuleRegistry, value, belief: BeliefState) -> list[str]:
@@ -81,6 +85,7 @@ def _object_rule(reg: RuleRegistry):
             return
         if not isinstance(wanted, str):
             return
+        checks = [(k, v) for k, v in d.props if k not in NOT_CHECKED and isinstance(v, (str, int, float, bool))]
         inside = [e for v in d.all("in") for e in _entities(reg, v, belief)]
         on = [e for v in d.all("on") for e in _entities(reg, v, belief)]
         cands = []
@@ -90,6 +95,9 @@ def _object_rule(reg: RuleRegistry):
             if d.has("in") and belief.container_of(b.id) not in inside:
                 continue
             if d.has("on") and (b.support is None or belief.support_owner(b.support) not in on):
+                continue
+            props = belief.object_properties(b.id)
+            if not all(props.get(k) == v for k, v in checks):
                 continue
             container = belief.container_of(b.id)
             closed = bool(container and not belief.open.get(container, True))
@@ -223,8 +231,6 @@ def _frame_of(reg, d: LocationDesig, belief: BeliefState) -> _Frame:
 
 
 def _surface_under(belief: BeliefState, x: float, y: float, hint: str | None) -> tuple[str, float] | None:
-    from app.projection.shapes2d import contains_point
-
     if hint in belief.objects_:
         return hint, belief.objects_[hint].top
     cands = [s for s in belief.layout.surfaces.values()
@@ -261,9 +267,11 @@ def _placements(reg, d: LocationDesig, belief: BeliefState) -> Iterator[Placemen
                 continue
             if anchor is None:
                 anchor, landmark = list(p), lm
-            elif lm == landmark:
-                anchor[0] += p[0] - G.entity_point(belief, lm)[0] if lm in belief.objects_ else 0.0
-                anchor[1] += p[1] - G.entity_point(belief, lm)[1] if lm in belief.objects_ else 0.0
+            elif lm == landmark and lm in belief.objects_:
+                # a second relation to the same landmark adds its offset ("behind and right of the plate")
+                lx, ly, _ = G.entity_point(belief, lm)
+                anchor[0] += p[0] - lx
+                anchor[1] += p[1] - ly
         if anchor is None:
             if surface is None:
                 continue
@@ -279,9 +287,7 @@ def _placements(reg, d: LocationDesig, belief: BeliefState) -> Iterator[Placemen
 
 def _free_spot(belief: BeliefState, owner: str) -> tuple[float, float, float]:
     """A point on ``owner``'s surface not taken by a believed object (nearest to the robot first)."""
-    from app.projection.shapes2d import Circle, intersects
-
-    surfs = [s for s in belief.layout.surfaces.values() if s.owner == owner] or []
+    surfs = [s for s in belief.layout.surfaces.values() if s.owner == owner]
     if owner in belief.objects_:
         x, y, z = G.entity_point(belief, owner)
         return x, y, z
@@ -322,8 +328,6 @@ def _target_points(reg, value, belief: BeliefState) -> Iterator[tuple[tuple[floa
 
 
 def handle_point_belief(belief: BeliefState, fid: str) -> tuple[float, float, float]:
-    from app.projection import furniture as fz
-
     return fz.handle_point(belief.furniture[fid], belief.open.get(fid, False))
 
 
@@ -350,8 +354,10 @@ def _pose_rule(reg, robot: RobotModel, purpose: str):
 def projection_registry(robot: RobotModel) -> RuleRegistry:
     """planlib's built-in rules plus the projection's geometric ones (one registry per robot)."""
     reg = builtin_registry()
-    reg.rule("object", requires=("type",), priority=60, name="furniture-by-type",
-             when=lambda d: True)(_furniture_rule)
+    # ours subsumes planlib's objects-by-type and also honours (in ...) / (on ...): a next solution
+    # of "a cup in the cupboard" must never be the cup on the sink
+    reg.remove("objects-by-type")
+    reg.rule("object", requires=("type",), priority=60, name="furniture-by-type")(_furniture_rule)
     reg.rule("object", requires=("type",), priority=55, name="objects-graspable-first")(_object_rule(reg))
     reg.rule("location", values={"to": "reach"}, priority=50, name="to-reach")(_pose_rule(reg, robot, "reach"))
     reg.rule("location", values={"to": "see"}, priority=50, name="to-see")(_pose_rule(reg, robot, "see"))

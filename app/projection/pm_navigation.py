@@ -110,49 +110,45 @@ def _holonomic_ok(sim: Sim, goal) -> bool:
                               obstacles, 0.0) for k in range(n + 1))
 
 
-def _bumped_away(sim: Sim) -> tuple[float, float] | None:
-    """Touching something (the bumper knows): step straight away from it first."""
-    x, y, yaw = sim.pose
+def _away_from_contacts(sim: Sim) -> tuple[float, float] | None:
+    """Touching something (the bumper knows): the unit direction away from it, else None."""
     touching = sorted(b for a, b in sim.contacts if a == "robot")
-    if not touching:
-        return None
     ux = uy = 0.0
     for other in touching:
         for p in sim.world.closest(sim.robot.name, other, CONTACT):
             ux, uy = ux + p[5][0] - p[6][0], uy + p[5][1] - p[6][1]
     norm = math.hypot(ux, uy)
-    if norm < 1e-9:
-        return None
-    ux, uy = ux / norm, uy / norm
-    h = sim.robot.half
-    for dist in (0.1, 0.2, 0.3):
-        if footprint_free(Rect(x + ux * dist, y + uy * dist, h, h, yaw), sim.belief.obstacles(), 0.0):
-            return ux * dist, uy * dist
-    return None
+    return (ux / norm, uy / norm) if norm > 1e-9 else None
 
 
-def _escape(sim: Sim, goal) -> tuple[float, float]:
-    """A short holonomic move (back, back-sideways, sideways) that gives the base room to turn."""
-    bumped = _bumped_away(sim)
-    if bumped is not None:
-        return bumped
+def _escape(sim: Sim, goal, heading: float) -> tuple[float, float]:
+    """A short holonomic move (back, back-sideways, sideways) that gives the base room to turn
+    towards ``heading`` (the path's first leg), and, when the bumper touches something, takes it
+    away from that."""
     obstacles = sim.belief.obstacles()
     x, y, yaw = sim.pose
     need = sim.robot.radius + CLEARANCE
-    if math.dist((x, y), goal[:2]) < 0.05 or clearance(obstacles, x, y) >= need:
-        return 0.0, 0.0
-    heading = math.atan2(goal[1] - y, goal[0] - x)
-    if abs(wrap(heading - yaw)) < 0.3:
-        return 0.0, 0.0
+    away = _away_from_contacts(sim)
+    if away is None:
+        if math.dist((x, y), goal[:2]) < 0.05 or clearance(obstacles, x, y) >= need:
+            return 0.0, 0.0
+        if abs(wrap(heading - yaw)) < 0.3:
+            return 0.0, 0.0
     h = sim.robot.half
-    for dist in (0.15, 0.3, 0.45, 0.6, 0.8):
-        for rel in (math.pi, math.pi - 0.5, math.pi + 0.5, math.pi - 1.0, math.pi + 1.0,
-                    math.pi / 2, -math.pi / 2):
+    rels = (math.pi, math.pi - 0.5, math.pi + 0.5, math.pi - 1.0, math.pi + 1.0, math.pi / 2, -math.pi / 2,
+            0.5, -0.5, 0.0)
+    fallback = None
+    for dist in (0.1, 0.2, 0.3, 0.45, 0.6, 0.8):
+        for rel in rels:
             dx, dy = dist * math.cos(yaw + rel), dist * math.sin(yaw + rel)
-            if clearance(obstacles, x + dx, y + dy) >= need and all(
-                    footprint_free(Rect(x + dx * f, y + dy * f, h, h, yaw), obstacles, 0.0) for f in (0.5, 1.0)):
+            if away is not None and dx * away[0] + dy * away[1] < 0.05:
+                continue
+            if not all(footprint_free(Rect(x + dx * f, y + dy * f, h, h, yaw), obstacles, 0.0) for f in (0.5, 1.0)):
+                continue
+            if clearance(obstacles, x + dx, y + dy) >= need:
                 return dx, dy
-    return 0.0, 0.0
+            fallback = fallback or (dx, dy)
+    return fallback if away is not None and fallback else (0.0, 0.0)
 
 
 def _dock(grid, path, goal, tight: bool) -> list:
@@ -193,8 +189,11 @@ def navigate(sim: Sim, goal: tuple[float, float, float], task: str | None, t0: f
     if math.dist(sim.pose[:2], goal[:2]) < 0.01 and abs(wrap(sim.pose[2] - goal[2])) < 0.02:
         return t0                                     # already there
     samples = None
-    escape = _escape(sim, goal)
-    path = plan_path(grid, (sim.pose[0] + escape[0], sim.pose[1] + escape[1]), (goal[0], goal[1]))
+    path = plan_path(grid, sim.pose[:2], goal[:2])
+    ahead = path[1] if path and len(path) > 1 else goal
+    escape = _escape(sim, goal, math.atan2(ahead[1] - sim.pose[1], ahead[0] - sim.pose[0]))
+    if escape != (0.0, 0.0):
+        path = plan_path(grid, (sim.pose[0] + escape[0], sim.pose[1] + escape[1]), goal[:2])
     if path is not None:
         tight = clearance(sim.belief.obstacles(), goal[0], goal[1]) < sim.robot.radius + CLEARANCE
         samples = motion(sim.pose, _dock(grid, path, goal, tight), goal[2], d, escape)

@@ -46,7 +46,7 @@ class Sim:
     def start_at(self, pose: tuple[float, float, float]) -> None:
         """Start the robot elsewhere than the scene says (before anything ran)."""
         for dom in ("W", "B"):
-            self.rec._open.pop(("Loc", ("robot", self.place_name), dom), None)
+            self.rec.discard("Loc", ("robot", self.place_name), dom)
         self.rec.trace.robot_path.clear()
         self.move_robot(pose)
         self.belief.robot_pose = self.pose

@@ -156,6 +156,19 @@ class Trace:
                 out.append(Match(iv, b))
         return out
 
+    # the paper's subscripted predicates
+    def holds_w(self, pattern, **when) -> list[Match]:
+        return self.holds(pattern, domain="W", **when)
+
+    def holds_b(self, pattern, **when) -> list[Match]:
+        return self.holds(pattern, domain="B", **when)
+
+    def occurs_w(self, pattern, during=None) -> list[Match]:
+        return self.occurs(pattern, during, "W")
+
+    def occurs_b(self, pattern, during=None) -> list[Match]:
+        return self.occurs(pattern, during, "B")
+
     def unexpected_events(self, domain: str = "W") -> list[Event]:
         """Events that occurred although no active process module expected them."""
         return [ev for ev in self.events if ev.domain == domain and not ev.expected]
@@ -230,6 +243,10 @@ class Recorder:
         start = self._open.pop((name, tuple(args), domain), None)
         if start is not None:
             self.trace.intervals.append(Interval(name, tuple(args), start, t, domain))
+
+    def discard(self, name: str, args: tuple[str, ...], domain: str = "W") -> None:
+        """Forget an open occasion without logging it (a start state that was replaced)."""
+        self._open.pop((name, tuple(args), domain), None)
 
     def is_open(self, name: str, args: tuple[str, ...], domain: str = "W") -> bool:
         return (name, tuple(args), domain) in self._open

@@ -1,0 +1,78 @@
+"""Formal instructions: action instances, spatial relations, completeness check, failure causes."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.errors import NoInstructionsError
+from app.importer.service import StepText, get_importer
+
+
+@pytest.fixture(scope="module")
+def importer():
+    return get_importer()
+
+
+def _one(importer, text, title="Test"):
+    formal = importer.import_steps(title, [StepText(text)], require_instructions=False)
+    return formal
+
+
+def test_put_cup_on_table_as_in_the_paper(importer):
+    formal = _one(importer, "Place a cup on the table.")
+    (put,) = formal.actions
+    assert put.concept == "PuttingSomethingSomewhere"
+    assert [o.concept for o in put.object_acted_on] == ["DrinkingMug"]
+    (rel,) = put.purpose
+    assert (rel.relation, rel.figure.id, rel.ground.id, rel.ground.concept) == (
+        "on-UnderspecifiedSurface", "cup1", "table1", "Table-PieceOfFurniture")
+    assert put.missing_roles == ()
+
+
+def test_completeness_check_names_the_missing_goal(importer):
+    (put,) = _one(importer, "Put the cup.").actions
+    assert put.missing_roles == ("purposeOf-Generic",)
+    formal = _one(importer, "Put the cup.")
+    assert formal.missing == {put.id: ("purposeOf-Generic",)}
+
+
+def test_action_refined_by_its_goal(importer):
+    (put,) = _one(importer, "Put the dirty plates into the dishwasher.").actions
+    assert put.concept == "LoadingADishwasher"
+
+
+def test_source_amount_and_duration_roles(importer):
+    formal = importer.import_steps("Tea", [StepText("Take the milk from the refrigerator."),
+                                           StepText("Add 200 ml of milk to the tea."),
+                                           StepText("Wait for 5 minutes.")])
+    take, add, wait = formal.actions
+    assert [o.concept for o in take.from_location] == ["Refrigerator"]
+    assert [(q.value, q.unit) for q in add.amounts] == [(200.0, "milliliter")]
+    assert (wait.concept, wait.duration.value, wait.missing_roles) == ("Waiting", 5.0, ())
+    # the same milk in both steps is one instance
+    assert take.object_acted_on[0].id == add.object_acted_on[0].id == "milk1"
+
+
+def test_part_of_nesting(importer):
+    (put,) = _one(importer, "Place the napkin to the left of the center of the place mat.").actions
+    (rel,) = put.purpose
+    assert rel.relation == "toTheLeftOf"
+    assert rel.ground.lemma == "center" and rel.ground.part_of.lemma == "place_mat"
+
+
+def test_failure_for_a_word_wordnet_does_not_know(importer):
+    formal = _one(importer, "Put the glorpnik on the table.")
+    assert [f.kind for f in formal.failures] == ["missing_wordnet_entry"]
+    assert "glorpnik" in formal.failures[0].detail
+
+
+def test_task_from_the_title(importer):
+    formal = importer.import_steps("How to Set a Table", [StepText("Place the plate on the table.")])
+    assert formal.task in ("SettingATable", "ArrangingObjects", "PuttingSomethingSomewhere")
+    assert [o.lemma for o in formal.task_args] == ["table"]
+    # the table of the title and of the step is the same instance
+    assert formal.actions[0].purpose[0].ground.id == formal.task_args[0].id
+
+
+def test_no_instruction_at_all_is_an_error(importer):
+    with pytest.raises(NoInstructionsError, match="no English instruction"):
+        importer.import_steps("Notes", [StepText("The weather was nice."), StepText("Il fait beau.")])

@@ -1,0 +1,129 @@
+"""Semantic parsing on real spaCy parses: the structures of paper 001, sec. 3.1, built bottom-up.
+
+The sentences are written for these tests (none is from the dev set)."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.service import get_importer
+
+
+@pytest.fixture(scope="module")
+def parse():
+    parser = get_importer().parser
+
+    def run(text, ante=None):
+        return parser.parse_step(text, ante).instructions
+
+    return run
+
+
+def _landmarks(ins):
+    return {(p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps}
+
+
+def test_coordinated_verbs_give_two_instructions_and_the_pronoun_is_resolved(parse):
+    take, put = parse("Take the mug and put it on the counter.")
+    assert (take.verb.lemma, [o.noun.lemma for o in take.objects]) == ("take", ["mug"])
+    assert put.verb.lemma == "put"
+    assert [(o.noun.lemma, o.coref) for o in put.objects] == [("mug", True)]
+    assert _landmarks(put) == {("on", ("counter",))}
+
+
+def test_nested_complex_preposition_keeps_its_structure(parse):
+    (ins,) = parse("Put the fork to the left of the top left corner of the place mat.")
+    assert _landmarks(ins) == {("to_the_left_of", ("corner",))}
+    corner = ins.preps[0].objects[0]
+    assert set(corner.adjectives) >= {"top", "left"}
+    assert [(p.word, [o.noun.lemma for o in p.objects]) for p in corner.preps] == [("of", ["place_mat"])]
+
+
+@pytest.mark.parametrize("text, prep, landmark", [
+    ("Set the glass in front of the plate.", "in_front_of", "plate"),
+    ("Put the salt shaker next to the pepper.", "next_to", "pepper"),
+    ("Stack the bowls on top of the plates.", "on_top_of", "plate"),
+    ("Lay the spoon to the right of the knife.", "to_the_right_of", "knife"),
+])
+def test_multiword_prepositions(parse, text, prep, landmark):
+    (ins,) = parse(text)
+    assert _landmarks(ins) == {(prep, (landmark,))}
+
+
+def test_wordnet_compounds_are_one_word_but_adjectives_are_not(parse):
+    (ins,) = parse("Pour the cold water into the frying pan.")
+    assert [o.noun.lemma for o in ins.objects] == ["water"]
+    assert "cold" in ins.objects[0].adjectives
+    assert _landmarks(ins) == {("into", ("frying_pan",))}
+
+
+def test_condition_gives_one_instruction(parse):
+    (ins,) = parse("When the rice is soft, remove the pot from the stove.")
+    assert ins.verb.lemma == "remove"
+    assert ins.condition is not None and "rice" in ins.condition
+    assert _landmarks(ins) == {("from", ("stove",))}
+
+
+@pytest.mark.parametrize("text, obj, amounts", [
+    ("Add 250 ml of cream.", "cream", [(250.0, None, "milliliter")]),
+    ("Add 1 to 2 tablespoons of honey.", "honey", [(1.0, 2.0, "tablespoon")]),
+    ("Stir in a pinch of salt.", "salt", [(1.0, None, "pinch")]),
+    ("Crack 3 eggs into the bowl.", "egg", [(3.0, None, "piece")]),
+    ("Fill the jug 3/4 full with juice.", "jug", [(0.75, None, "full")]),
+    ("Preheat the oven to 350 degrees F (175 degrees C).", "oven", [(350.0, None, "fahrenheit"), (175.0, None, "celsius")]),
+])
+def test_amounts(parse, text, obj, amounts):
+    (ins,) = parse(text)
+    assert [o.noun.lemma for o in ins.objects] == [obj]
+    assert [(q.value, q.upper, q.unit) for q in ins.quantities] == amounts
+
+
+@pytest.mark.parametrize("text, duration", [
+    ("Simmer the sauce for 20 minutes.", (20.0, None, "minute")),
+    ("Bake the cake for 30 to 35 minutes.", (30.0, 35.0, "minute")),
+    ("Chill the dough for a couple of hours.", (2.0, None, "hour")),
+])
+def test_durations(parse, text, duration):
+    (ins,) = parse(text)
+    assert (ins.time.value, ins.time.upper, ins.time.unit) == duration
+    assert not ins.preps      # the duration is no spatial post-condition
+
+
+def test_negation(parse):
+    (ins,) = parse("Do not open the oven door.")
+    assert ins.negated and ins.verb.lemma == "open"
+    (ins,) = parse("Never leave the stove unattended.")
+    assert ins.negated
+
+
+@pytest.mark.parametrize("text", [
+    "This sauce tastes even better the next day.",
+    "You can use any kind of bowl.",
+    "Most people like their coffee strong.",
+    "If the soup is too thick, it needs more water.",
+])
+def test_statements_and_advice_give_nothing(parse, text):
+    assert parse(text) == ()
+
+
+def test_mis_tagged_sentence_initial_verb_is_repaired(parse):
+    (ins,) = parse("open fridge")            # the small model tags "open" as an adjective here
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("open", ["fridge"])
+
+
+def test_phrasal_verbs(parse):
+    assert parse("Turn on the toaster.")[0].verb.lemma == "turn_on"
+    assert parse("Take out the trash.")[0].verb.lemma == "take_out"
+
+
+def test_parenthetical_instruction_and_amount(parse):
+    first, second = parse("Put the bread into the toaster (then switch it on).")
+    assert second.verb.lemma == "switch_on" and second.objects[0].coref
+    (ins,) = parse("Add 2 cups (480 ml) of broth.")
+    assert sorted((q.value, q.unit) for q in ins.quantities) == [(2.0, "cup"), (480.0, "milliliter")]
+
+
+def test_pronoun_of_a_new_step_refers_to_the_previous_step():
+    parser = get_importer().parser
+    first = parser.parse_step("Get the kettle.")
+    (ins,) = parser.parse_step("Fill it with water.", first.antecedent).instructions
+    assert [(o.noun.lemma, o.coref) for o in ins.objects] == [("kettle", True)]

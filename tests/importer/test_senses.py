@@ -1,0 +1,71 @@
+"""Word-sense disambiguation against real WordNet 3.0 and the project's ontology and mapping."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.senses import SenseCounts, SenseDisambiguator, train
+from app.importer.service import get_importer
+from app.importer.types import Instr, Obj, Prep, Word
+
+
+@pytest.fixture(scope="module")
+def untrained():
+    """A disambiguator with no learned counts: only WordNet order, the mapping and the 2010 statistics."""
+    base = get_importer().senses
+    return SenseDisambiguator(base.wn, base.mapping, base.onto, base.stats, SenseCounts())
+
+
+def _instr(verb, objects=(), preps=()):
+    return Instr(Word(verb, "VERB"), tuple(Obj(Word(o, "NOUN")) for o in objects),
+                 tuple(Prep(p, (Obj(Word(lm, "NOUN")),)) for p, lm in preps))
+
+
+def test_nouns_prefer_senses_that_name_household_things(untrained):
+    # plate.n.01 is a sheet of metal; the dinner plate is WordNet's 4th sense
+    plate = untrained.noun("plate")
+    assert plate.synset == "plate.n.04" and plate.concept == "DinnerPlate"
+    assert untrained.noun("burner").synset == "burner.n.02"      # the stove's burner, not a person
+    assert "home_plate.n.01" in plate.candidates      # NLTK names plate.n.01 by its first lemma
+
+
+def test_verb_sense_comes_with_its_action_concept(untrained):
+    ins = untrained.annotate(_instr("place", ["cup"], [("on", "table")]))
+    assert ins.verb.synset == "put.v.01" and ins.action == "PuttingSomethingSomewhere"
+    assert ins.preps[0].objects[0].noun.concept == "Table-PieceOfFurniture"
+
+
+def test_prepositions_steer_the_verb_sense(untrained):
+    # the paper's example: "take ... from" is taking something, the disambiguator must not pick a
+    # sense whose action never occurs with "from"
+    ins = untrained.annotate(_instr("take", ["cup"], [("from", "cupboard")]))
+    assert ins.action in ("TakingSomething", "RemovingSomething")
+
+
+def test_training_on_annotations_changes_the_choice(untrained):
+    record = {"instructions": [{"verb": {"lemma": "get", "synset": "bring.v.04"}, "objects": [
+        {"lemma": "jug", "synset": "jug.n.01"}], "preps": []}]}
+    counts = train([record] * 3)
+    assert counts.verb["get"] == {"bring.v.04": 3}
+    trained = SenseDisambiguator(untrained.wn, untrained.mapping, untrained.onto, untrained.stats, counts)
+    assert trained.annotate(_instr("get", ["jug"])).verb.synset == "bring.v.04"
+
+
+def test_counts_round_trip_through_the_data_file(tmp_path):
+    counts = train([{"instructions": [{"verb": {"lemma": "stir", "synset": "stir.v.01"}, "objects": [],
+                                       "preps": [{"prep": "with", "objects": [{"lemma": "spoon", "synset": "spoon.n.01"}]}]}]}])
+    path = tmp_path / "counts.json"
+    counts.save(path)
+    again = SenseCounts.load(path)
+    assert again.verb == {"stir": {"stir.v.01": 1}}
+    assert again.verb_prep["stir"] == {"with": {"stir.v.01": 1}}
+    assert again.noun["spoon"] == {"spoon.n.01": 1}
+
+
+@pytest.mark.parametrize("verb, keep", [("enjoy", False), ("reflect", False), ("stir", True), ("serve", True)])
+def test_bare_verbs_of_feeling_or_thinking_are_no_commands(untrained, verb, keep):
+    assert untrained.is_command(untrained.annotate(_instr(verb))) is keep
+
+
+def test_unknown_word_has_no_candidates(untrained):
+    word = untrained.noun("glorpnik")
+    assert word.synset is None and word.candidates == ()
