@@ -42,18 +42,13 @@ class PlanRequest:
         return "text:" + hashlib.sha256((self.text or "").encode()).hexdigest()
 
 
-def fetch_limits(settings: Settings):
-    from app.importer.fetch import FetchLimits
-    return FetchLimits(connect_timeout=settings.fetch_timeout_connect, read_timeout=settings.fetch_timeout_read,
-                       max_bytes=settings.fetch_max_bytes, max_redirects=settings.fetch_max_redirects,
-                       allow_hosts=settings.allow_hosts)
-
-
 def import_howto(request: PlanRequest, settings: Settings):
     """The importer stage: a FormalHowTo, or an ImporterError saying what was wrong."""
     from app.importer.service import import_text, import_url
     if request.url:
-        return import_url(request.url, limits=fetch_limits(settings), model=settings.spacy_model)
+        return import_url(request.url, allow_hosts=settings.allow_hosts, timeout_connect=settings.fetch_timeout_connect,
+                          timeout_read=settings.fetch_timeout_read, max_bytes=settings.fetch_max_bytes,
+                          max_redirects=settings.fetch_max_redirects, model=settings.spacy_model)
     return import_text(request.text or "", title=request.title, model=settings.spacy_model)
 
 

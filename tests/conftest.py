@@ -62,6 +62,18 @@ def db_url(request, tmp_path):
 
 
 @pytest.fixture
+def postgres_url():
+    """A fresh PostgreSQL schema's URL (skips without COGITO_TEST_POSTGRES_URL)."""
+    from app.db import dispose_all
+    if not POSTGRES_URL:
+        pytest.skip("COGITO_TEST_POSTGRES_URL is not set (.ci/run sets it when PostgreSQL answers on 127.0.0.1:5432)")
+    url, schema = _postgres_schema_url()
+    yield url
+    dispose_all()
+    _drop_schema(schema)
+
+
+@pytest.fixture
 def migrated_url(db_url):
     from app.migrate import upgrade
     upgrade(db_url)

@@ -116,6 +116,9 @@ class SemanticParser:
 
     def _doc(self, text: str) -> Doc:
         doc = self.nlp(text)
+        fixed = self._lowercase_initial_verbs(doc)
+        if fixed != text:
+            doc = self.nlp(fixed)   # same length, so every offset still points into ``text``
         spans = []
         taken: set[int] = set()
         for i in range(len(doc)):
@@ -130,6 +133,19 @@ class SemanticParser:
                 lemma = "_".join([t.lower_ for t in span[:-1]] + [span[-1].lemma_.lower()])
                 retok.merge(span, attrs={"LEMMA": self.lex.noun_lemma(lemma), "POS": "NOUN", "TAG": "NN"})
         return doc
+
+    def _lowercase_initial_verbs(self, doc: Doc) -> str:
+        """"Sear the steaks" is tagged as a name (NNP) because of its capital: a sentence-initial,
+        capitalized base-form verb is lower-cased and the text parsed again."""
+        chars = list(doc.text)
+        for sent in doc.sents:
+            first = next((t for t in sent if t.is_alpha), None)
+            if first is None or first.pos_ in ("VERB", "AUX") or first.text == first.lower_:
+                continue
+            if self.lex.is_base_verb(first.lower_):
+                low = first.lower_ if first.is_upper else first.text[0].lower() + first.text[1:]
+                chars[first.idx:first.idx + len(first.text)] = list(low)
+        return "".join(chars)
 
     def _is_compound(self, span: Span) -> bool:
         if not all(t.is_alpha for t in span) or span[-1].pos_ in ("DET", "ADP", "PRON", "CCONJ", "PART"):
@@ -195,6 +211,10 @@ class SemanticParser:
                         queue.extend(self._verb_like(child))
                     elif child.dep_ == "advmod" and imperative:
                         queue.extend(self._verb_like(child)[1:] if child.pos_ == "VERB" else self._verb_like(child))
+            if imperative:
+                # a verb the parser coordinated with a noun of this phrase: "slice in half, quarters, or leave"
+                queue.extend((d, False) for d in tok.subtree if d.dep_ == "conj" and d.pos_ == "VERB"
+                             and d.head.pos_ in ("NOUN", "PROPN") and not _inside_clause(d.head, tok))
 
     def _verb_like(self, tok: Token) -> list[tuple[Token, bool]]:
         if tok.pos_ in ("VERB", "AUX"):
@@ -208,16 +228,21 @@ class SemanticParser:
             return False
         if any(c.dep_ in ("aux", "auxpass") and c.lower_ in _MODALS for c in tok.children):
             return False
-        # "put", "cut", "spread": past forms spelled like the base form are read as imperatives
-        return repaired or tok.tag_ in ("VB", "VBP") or (tok.tag_ in ("VBD", "VBN") and tok.lower_ == tok.lemma_.lower())
+        # "put", "cut", "spread": past forms spelled like the base form are read as imperatives, and
+        # so is a sentence-initial base form the tagger took for a past ("Lay" as the past of "lie")
+        return repaired or tok.tag_ in ("VB", "VBP") or (tok.tag_ in ("VBD", "VBN") and (
+            tok.lower_ == tok.lemma_.lower() or (tok.i == tok.sent.start and self.lex.is_base_verb(tok.lower_))))
 
     # --- one instruction --------------------------------------------------------------------
 
     def _instruction(self, verb: Token, repaired: bool, forced_object: Token | None,
                      built: list[_Instr], ante: Obj | None) -> _Instr | None:
-        lemma = self.lex.verb_lemma(verb.lemma_.lower() if not repaired else verb.lower_)
+        base_form = repaired or (verb.tag_ in ("VBD", "VBN") and verb.i == verb.sent.start)
+        lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
         particles = [c for c in verb.children if c.dep_ == "prt"
-                     or (c.dep_ == "advmod" and c.lower_ in _ADVERB_PARTICLES and c.i == verb.i + 1)]
+                     or (c.dep_ == "advmod" and c.lower_ in _ADVERB_PARTICLES and c.i == verb.i + 1)
+                     or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
+                         and self.lex.has_verb(f"{lemma}_{c.lower_}"))]    # "turn the grill on"
         for prt in particles:
             phrasal = f"{lemma}_{prt.lower_}"
             if self.lex.has_verb(phrasal):
@@ -225,7 +250,7 @@ class SemanticParser:
         dobjs = [c for c in verb.children if c.dep_ == "dobj"]
         if forced_object is not None:
             dobjs.insert(0, forced_object)
-        prep_toks = [c for c in verb.children if c.dep_ == "prep"]
+        prep_toks = [c for c in verb.children if c.dep_ == "prep" and all(c.i != p.i for p in particles)]
         if not dobjs and not particles:
             for p in prep_toks:
                 phrasal = f"{lemma}_{p.lower_}"

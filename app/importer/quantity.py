@@ -132,7 +132,7 @@ def blank_temperatures(text: str) -> tuple[str, list[tuple[int, Quant]]]:
         return text, []
     chars = list(text)
     for start, end, _ in found:
-        lead = re.search(r"\b(?:to|at)\s+$", text[:start])
+        lead = re.search(r"\b(?:to|at)\s+(?:about\s+|around\s+|approximately\s+)?$", text[:start])
         for i in range(lead.start() if lead else start, end):
             chars[i] = " "
     return "".join(chars), [(start, q) for start, _, q in found]

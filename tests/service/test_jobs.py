@@ -152,16 +152,14 @@ def _wait(predicate, timeout, what):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("backend", _backends())
+@pytest.mark.parametrize("backend", list(_backends()))
 def test_worker_killed_mid_job_loses_nothing(backend, tmp_path, monkeypatch, request):
     from app.config import get_settings
     from app.jobs import reset_queue, submit_job
     from app.migrate import upgrade
 
     if backend == "postgres":
-        url = request.getfixturevalue("db_url")
-        if not url.startswith("postgresql"):
-            pytest.skip("the PostgreSQL queue runs on the PostgreSQL database")
+        url = request.getfixturevalue("postgres_url")  # the PostgreSQL queue lives in the PostgreSQL database
     else:
         url = f"sqlite:///{tmp_path / 'cogito.db'}"
     upgrade(url)
