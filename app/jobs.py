@@ -305,6 +305,9 @@ def recover_orphans(settings: Settings) -> list[str]:
 def run_consumer(settings: Settings, workers: int | None = None) -> None:
     """``cogito worker``: Huey's consumer with worker processes plus the janitor thread."""
     huey = get_huey()
+    _load_handlers()
+    import app.pipeline
+    app.pipeline.warm_up(settings)   # forked workers share the loaded models copy-on-write
     dispose_all()  # the forked workers must not inherit pooled connections
     recover_orphans(settings)
 

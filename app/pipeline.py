@@ -52,6 +52,12 @@ def import_howto(request: PlanRequest, settings: Settings):
     return import_text(request.text or "", title=request.title, model=settings.spacy_model)
 
 
+def warm_up(settings: Settings) -> None:
+    """Load the importer's models once in the consumer, before it forks its worker processes."""
+    from app.importer.service import get_importer
+    get_importer(settings.spacy_model)
+
+
 def formal_to_json(formal) -> dict[str, Any]:
     return dataclasses.asdict(formal)
 

@@ -15,6 +15,7 @@ _DATA = Path(__file__).with_name("data")
 # lexicographer files of things a robot can touch (compounds must name one of these)
 PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.object", "noun.plant",
                       "noun.animal", "noun.body"})
+_MENTAL_NOUNS = frozenset({"noun.cognition", "noun.feeling", "noun.motive", "noun.communication"})
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 
 
@@ -46,10 +47,13 @@ class Lexicon:
     def _has_noun(self, lemma: str) -> bool:
         return bool(self.wn.synsets(lemma, "n"))
 
-    def _noun_lemma(self, lemma: str) -> str:
-        if self.wn.lemmas(lemma, "n"):
-            return lemma
-        return self.wn.morphy(lemma, "n") or lemma
+    def _noun_lemma(self, lemma: str, surface: str = "") -> str:
+        """WordNet's noun lemma: spaCy's lemma, else the word as written ("clothes", whose spaCy
+        lemma is the verb "clothe"), else WordNet's own morphology."""
+        for form in (lemma, surface):
+            if form and self.wn.lemmas(form, "n"):
+                return form
+        return self.wn.morphy(surface or lemma, "n") or self.wn.morphy(lemma, "n") or lemma
 
     def _verb_lemma(self, lemma: str) -> str:
         if self.wn.lemmas(lemma, "v"):
@@ -87,13 +91,15 @@ class Lexicon:
         return any(low.startswith(w) for w, kind in _prepositions().items() if kind == "discourse")
 
     def circumstantial(self, prep: str, landmark: Token) -> bool:
-        """A prepositional phrase that is no post-condition: "to your taste", "for each person",
-        "at the earliest time" (manner, beneficiary, time)."""
+        """A prepositional phrase that is no post-condition: "to your taste", "keep in mind", "for
+        each person", "at the earliest time" (manner, beneficiary, time)."""
         lemma = self.noun_lemma(landmark.lemma_.lower())
         names = self.lexnames(lemma)
         if not names:
             return False
         if any(c.dep_ == "poss" for c in landmark.children) and names[0] not in _LOCATIVE:
+            return True
+        if all(n in _MENTAL_NOUNS for n in names):       # "keep in mind", "to taste", "to your liking"
             return True
         if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
             return True

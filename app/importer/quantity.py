@@ -96,7 +96,8 @@ def count_of(noun: Token, allow_article: bool = False) -> tuple[float, float | N
         lower = [v for v in lower if v is not None]
         if lower:
             return lower[0], value
-        upper = [number_value(c) for c in child.children if c.dep_ == "conj"]
+        # "3 or 4" (conj), "3-4" (the parser hangs the 4 below the 3)
+        upper = [number_value(c) for c in child.children if c.dep_ == "conj" or (c.pos_ == "NUM" and c.i > child.i)]
         upper = [v for v in upper if v is not None]
         if upper:
             return value, upper[0]
@@ -142,7 +143,7 @@ def duration(noun: Token) -> Quant | None:
     """A duration headed by a time unit ("10 minutes", "a couple of hours", "10 to 15 minutes")."""
     unit = unit_of(noun)
     if unit is not None and unit.kind == "time":
-        counted = count_of(noun)
+        counted = count_of(noun, allow_article=True)      # "for an hour"
         if counted is None:
             return None
         return Quant(counted[0], unit.name, counted[1])

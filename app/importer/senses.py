@@ -26,7 +26,7 @@ from app.importer.types import Instr, Obj, Prep, Word
 
 COUNTS_PATH = Path(__file__).with_name("data") / "sense_counts.json"
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
-_W_LEARNED, _W_MAPPED, _W_PREP, _W_RANGE = 3.0, 1.5, 1.0, 0.6
+_W_LEARNED, _W_MAPPED, _W_PREP, _W_RANGE, _W_COMPLETE = 3.0, 1.5, 1.0, 0.6, 0.8
 _ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence
 
 
@@ -144,10 +144,11 @@ class SenseDisambiguator:
 
     # --- verbs ----------------------------------------------------------------------------
 
-    def verb(self, ins: Instr, objects: tuple[Obj, ...]) -> Word:
+    def verb(self, ins: Instr, objects: tuple[Obj, ...], annotated_preps: tuple[Prep, ...] = ()) -> Word:
         lemma = ins.verb.lemma
         preps = [p.word for p in ins.preps] or [""]
         object_concepts = [o.noun.concept for o in objects if o.noun.concept]
+        filled = self._filled_slots(ins, objects, annotated_preps)
         cands = [s.name() for s in self.wn.synsets(lemma, "v")]
         scored = []
         for rank, name in enumerate(cands):
@@ -159,11 +160,27 @@ class SenseDisambiguator:
             if concept is not None:
                 score += _W_MAPPED + _W_PREP * self._prep_fit(concept, preps)
                 score += _W_RANGE * self._range_fit(concept, object_concepts)
+                # the ontology's completeness check as evidence: "set the table" (no goal) is not
+                # putting something somewhere but arranging it
+                score += _W_COMPLETE * (not self.onto.missing_roles(concept, filled))
             scored.append((score, -rank, name))
         scored.sort(reverse=True)
         ranked = tuple(n for _, _, n in scored)
         best = ranked[0] if ranked else None
         return Word(lemma, "VERB", best, self._action_concept(best) if best else None, ranked)
+
+    def _filled_slots(self, ins: Instr, objects: tuple[Obj, ...], preps: tuple[Prep, ...]) -> dict[str, list]:
+        slots: dict[str, list] = {"object": [o.noun.concept for o in objects]}
+        for p in preps:
+            spec = self.onto.preposition(p.word)
+            kind = spec.kind if spec is not None else None
+            slot = {"source": "source", "instrument": "instrument"}.get(kind, "goal" if kind in ("goal", "destination", "level") else None)
+            if slot:
+                slots.setdefault(slot, []).extend(o.noun.concept for o in p.objects)
+        slots["amount"] = [None for _ in ins.quantities]
+        slots["duration"] = [None] if ins.time else []
+        slots["condition"] = [None] if ins.condition else []
+        return slots
 
     def _action_concept(self, synset: str) -> str | None:
         for concept in self.mapping.concepts_for_synset(synset):
@@ -195,21 +212,21 @@ class SenseDisambiguator:
     def annotate(self, ins: Instr) -> Instr:
         objects = tuple(self.obj(o) for o in ins.objects)
         preps = tuple(self.prep(p) for p in ins.preps)
-        verb = self.verb(ins, objects)
+        verb = self.verb(ins, objects, preps)
         return replace(ins, verb=verb, objects=objects, preps=preps, action=verb.concept)
 
     def is_command(self, ins: Instr) -> bool:
-        """An instruction names an action: a verb WordNet knows, and -- unless its sense maps to an
-        action concept -- not a verb of feeling, thinking or being ("Enjoy!", "Reflect.",
-        "Remember that ...")."""
+        """An instruction names an action: a verb WordNet knows that is not a bare verb of feeling or
+        thinking ("Enjoy!", "Remember that ...", "Reflect."), nor a verb of feeling with an object
+        ("Enjoy your work") unless its sense maps to an action concept."""
         if not ins.verb.candidates:
             return False
-        top = self.wn.synset(ins.verb.candidates[0])
-        if top.lexname() in ("verb.emotion", "verb.cognition") and not ins.objects and not ins.preps:
-            return False
-        if any(self._action_concept(c) for c in ins.verb.candidates[:3]):
-            return True
-        return top.lexname() not in _MENTAL
+        lexname = self.wn.synset(ins.verb.candidates[0]).lexname()
+        mapped = any(self._action_concept(c) for c in ins.verb.candidates[:3])
+        bare = not (ins.objects or ins.preps or ins.time or ins.quantities)
+        if bare:
+            return lexname not in ("verb.emotion", "verb.cognition") and (mapped or lexname not in _MENTAL)
+        return mapped or lexname != "verb.emotion"
 
 
 def main(argv: list[str] | None = None) -> None:

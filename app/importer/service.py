@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from app.importer.errors import ImporterError, NoInstructionsError
 from app.importer.formal import FormalBuilder, failures_of, refined_action, task_of
 from app.importer.parse import DEFAULT_MODEL, SemanticParser, load_pipeline
-from app.importer.types import FormalHowTo, ImportedStep, ImportFailure, Instr, Obj
+from app.importer.types import FormalHowTo, ImportedStep, Instr, Obj
 
 
 @dataclass(frozen=True)
@@ -37,16 +37,24 @@ class Importer:
         from app.kb.ontology import load_ontology
         from app.kb.wordnet import get_wordnet
 
+        from app.kb.errors import KBError
+
         try:
             nlp = load_pipeline(model)
         except OSError as exc:
             raise ImporterError(f"spaCy model {model!r} is not installed: {exc}") from exc
-        wordnet = get_wordnet()
-        self.ontology = load_ontology()
+        try:
+            wordnet = get_wordnet()
+            self.ontology = load_ontology()
+            mapping, stats = load_mapping(), disambiguation_stats()
+        except KBError as exc:
+            raise ImporterError(f"the knowledge base could not be loaded: {exc}") from exc
         self.parser = SemanticParser(nlp, Lexicon(wordnet))
-        self.senses = SenseDisambiguator(wordnet, load_mapping(), self.ontology, disambiguation_stats(), counts)
+        self.senses = SenseDisambiguator(wordnet, mapping, self.ontology, stats, counts)
 
-    def _instructions(self, text: str, ante: Obj | None) -> tuple[tuple[Instr, ...], Obj | None]:
+    def instructions(self, text: str, ante: Obj | None = None) -> tuple[tuple[Instr, ...], Obj | None]:
+        """The commands of one step's text with senses and (refined) action concepts, and what a
+        pronoun in the next step refers to."""
         parsed = self.parser.parse_step(text, ante)
         annotated = [self.senses.annotate(i) for i in parsed.instructions]
         kept = tuple(replace(i, action=refined_action(self.ontology, i, self._noun_concept))
@@ -59,14 +67,14 @@ class Importer:
     def import_steps(self, title: str, steps: list[StepText], source: str | None = None,
                      *, require_instructions: bool = True) -> FormalHowTo:
         builder = FormalBuilder(self.ontology)
-        title_instr, _ = self._instructions(_title_command(title), None)
+        title_instr, _ = self.instructions(_title_command(title), None)
         task, task_args = task_of(list(title_instr), builder)
         imported, actions, failures = [], [], []
         ante: Obj | None = None
         for index, step in enumerate(steps, start=1):
-            instrs, ante = self._instructions(step.text, ante)
+            instrs, ante = self.instructions(step.text, ante)
             for detail in step.details if not instrs else ():
-                instrs, ante = self._instructions(detail, ante)
+                instrs, ante = self.instructions(detail, ante)
                 if instrs:
                     break
             missing = []
@@ -133,4 +141,4 @@ def _steps(doc) -> list[StepText]:
     return [StepText(s.text, s.section, s.details) for s in doc.steps]
 
 
-__all__ = ["Importer", "ImportFailure", "get_importer", "import_html", "import_text", "import_url"]
+__all__ = ["Importer", "StepText", "get_importer", "import_html", "import_text", "import_url"]

@@ -82,6 +82,38 @@ def test_own_heldout_style_howtos():
     assert report.false_positive <= 2
 
 
+def test_cross_validation_learns_from_the_other_howtos_only():
+    from app.importer.service import get_importer
+
+    senses = get_importer().senses
+    before = senses.counts
+    report = cross_validate(FIXTURES / "own" / "gold.jsonl")
+    assert senses.counts is before          # the shipped counts are back in place
+    assert report.instructions == 31 and report.correct_core >= 26
+
+
+def test_cli_eval_import_json(tmp_path):
+    from typer.testing import CliRunner
+
+    from app.cli import app
+
+    gold = tmp_path / "gold.jsonl"
+    gold.write_text("\n".join(json.dumps(r) for r in [
+        {"howto": "t", "step": 1, "text": "Put the cup on the table.", "instructions": [
+            {"verb": {"lemma": "put", "synset": "put.v.01"}, "action": "PuttingSomethingSomewhere", "negated": False,
+             "objects": [{"lemma": "cup", "synset": "cup.n.01"}],
+             "preps": [{"prep": "on", "objects": [{"lemma": "table", "synset": "table.n.02"}]}],
+             "quantities": [], "time": None}]},
+        {"howto": "t", "step": 2, "text": "The cup is blue.", "instructions": []}]), encoding="utf-8")
+    result = CliRunner().invoke(app, ["eval", "import", "--gold", str(gold), "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert (data["instructions"], data["correct_core"], data["false_positive"], data["kb_correct"]) == (1, 1, 0, 1)
+    assert data["sense_accuracy"] == 1.0
+    result = CliRunner().invoke(app, ["eval", "import", "--gold", str(tmp_path / "none.jsonl")])
+    assert result.exit_code == 2 and "cannot read gold file" in result.output
+
+
 @pytest.mark.skipif(not DEV_GOLD.is_file(), reason="the dev set ../shared/data/howtos/comp_ehow is not present")
 def test_dev_set_meets_the_targets():
     report = evaluate(DEV_GOLD)

@@ -127,3 +127,56 @@ def test_pronoun_of_a_new_step_refers_to_the_previous_step():
     first = parser.parse_step("Get the kettle.")
     (ins,) = parser.parse_step("Fill it with water.", first.antecedent).instructions
     assert [(o.noun.lemma, o.coref) for o in ins.objects] == [("kettle", True)]
+
+
+def test_coordinated_verbs_share_their_object(parse):
+    peel, slice_ = parse("Peel and slice the carrots.")
+    assert [o.noun.lemma for o in peel.objects] == [o.noun.lemma for o in slice_.objects] == ["carrot"]
+
+
+def test_capitalized_verb_the_tagger_reads_as_a_name(parse):
+    (ins,) = parse("Sear the steaks on both sides.")       # "Sear" is tagged NNP before the repair
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("sear", ["steak"])
+    (ins,) = parse("Lay the steaks in the marinade.")      # "Lay" is not the past of "lie" here
+    assert ins.verb.lemma == "lay" and _landmarks(ins) == {("in", ("marinade",))}
+
+
+def test_causative_let_takes_the_thing_that_changes(parse):
+    _, let = parse("Remove the cake from the oven and let it cool for 10 minutes.")
+    assert let.verb.lemma == "let"
+    assert [(o.noun.lemma, o.coref) for o in let.objects] == [("cake", True)]
+    assert (let.time.value, let.time.unit) == (10.0, "minute")
+
+
+def test_noun_lemma_follows_wordnet_not_the_verb(parse):
+    (ins,) = parse("Fold the clothes.")
+    assert [o.noun.lemma for o in ins.objects] == ["clothes"]
+
+
+def test_control_verbs_hand_over_to_the_verb_they_govern(parse):
+    (ins,) = parse("Remember to turn off the oven.")
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("turn_off", ["oven"])
+    (ins,) = parse("Try not to burn the garlic.")
+    assert ins.verb.lemma == "burn" and ins.negated
+
+
+def test_manner_phrases_are_no_post_conditions(parse):
+    (ins,) = parse("Add sugar to taste.")
+    assert ins.preps == ()
+
+
+@pytest.mark.parametrize("text", [
+    "Make sure the pan is hot before adding the oil.",
+    "Keep in mind that ovens vary.",
+    "Consider adding a pinch of cinnamon.",
+    "Enjoy!",
+])
+def test_advice_with_an_imperative_verb_gives_nothing(text):
+    importer = get_importer()
+    instrs, _ = importer.instructions(text)
+    assert instrs == ()
+
+
+def test_be_sure_to_is_the_governed_instruction(parse):
+    (ins,) = parse("Be sure to wash the spinach.")
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("wash", ["spinach"])

@@ -1,0 +1,116 @@
+"""Dependency-tree helpers of the semantic parser: coordination, complex prepositions,
+parentheticals and clause boundaries -- the syntax, with no WordNet senses or ontology."""
+from __future__ import annotations
+
+import re
+
+from spacy.tokens import Token
+
+from app.importer import quantity as Q
+from app.importer.lexicon import Lexicon
+
+PAREN = re.compile(r"\(([^()]*)\)")
+CONDITION_MARKS = {"if", "when", "once", "until", "after", "before", "as", "while", "whenever", "unless",
+                   "for"}   # "wait for the water to boil"
+NEXT_HEADS = {"next", "close", "near", "adjacent"}
+GOAL_PREPS = {"in", "into", "on", "onto", "to"}
+LOCATIVE_PREPS = {"in", "inside", "on", "under", "beneath", "near", "behind", "at", "by", "next_to", "inside_of"}
+
+
+def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
+    """(preposition, landmark tokens, kind) with complex prepositions joined: "in front of"."""
+    pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
+    if pobj is None:
+        pobj = next((c for c in p.children if c.dep_ == "pcomp" and c.pos_ == "NOUN"), None)
+    if pobj is not None:
+        of = next((c for c in pobj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        if of is not None:
+            det = [c.lower_ for c in pobj.children if c.dep_ == "det" and c.i < pobj.i]
+            for words in ([p.lower_, *det, pobj.lower_, "of"], [p.lower_, pobj.lower_, "of"]):
+                kind = lex.complex_preposition(" ".join(words))
+                if kind:
+                    inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None)
+                    return "_".join(words), coordinated(inner) if inner is not None else [], kind
+    if p.head.lower_ in NEXT_HEADS:
+        kind = lex.complex_preposition(f"{p.head.lower_} {p.lower_}")
+        if kind:
+            return f"{p.head.lower_}_{p.lower_}", coordinated(pobj) if pobj is not None else [], kind
+    if pobj is None:
+        inner = next((c for c in p.children if c.dep_ == "prep"), None)
+        if inner is not None:
+            kind = lex.complex_preposition(f"{p.lower_} {inner.lower_}")
+            if kind:
+                target = next((c for c in inner.children if c.dep_ == "pobj"), None)
+                return f"{p.lower_}_{inner.lower_}", coordinated(target) if target is not None else [], kind
+        return p.lower_, [], "spatial"
+    return p.lower_, coordinated(pobj), "spatial"
+
+
+def split_parentheticals(text: str) -> tuple[str, list[tuple[int, str]], list[tuple[int, int]]]:
+    """The text without its "(...)" asides, each aside with its offset in that text, and the
+    removed spans as (offset in the new text, characters removed)."""
+    out, asides, removed, pos, shift = [], [], [], 0, 0
+    for m in PAREN.finditer(text):
+        out.append(text[pos:m.start()])
+        offset = m.start() - shift
+        asides.append((offset, m.group(1).strip()))
+        removed.append((offset, m.end() - m.start() - 1))
+        shift += m.end() - m.start() - 1
+        out.append(" ")
+        pos = m.end()
+    out.append(text[pos:])
+    return "".join(out), [(o, a) for o, a in asides if a], removed
+
+
+def original_offset(offset: int, removed: list[tuple[int, int]]) -> int:
+    return offset + sum(n for at, n in removed if at < offset)
+
+
+def coordinated(tok: Token) -> list[Token]:
+    """A noun and the nouns coordinated with it ("the tea, the milk and the sugar")."""
+    out, stack = [], [tok]
+    while stack:
+        t = stack.pop(0)
+        out.append(t)
+        for c in t.children:
+            if c.dep_ == "conj" and c.pos_ not in ("VERB", "AUX", "CCONJ", "PUNCT", "SCONJ", "X", "NUM"):
+                stack.append(c)
+            elif c.dep_ == "nmod" and c.i < t.i and any(g.dep_ == "conj" for g in c.children):
+                stack.append(c)    # "butter, jelly, jam, cheese spread": a list the parser hung as nmod
+    return sorted(out, key=lambda t: t.i)
+
+
+def content(tok: Token) -> Token:
+    """The stuff an amount phrase is about: "a pinch of baking soda" -> "baking soda"."""
+    for _ in range(4):
+        of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None) if of is not None else None
+        if inner is None or not (Q.unit_of(tok) or Q.glued(tok) or Q.number_value(tok) is not None):
+            return tok
+        tok = inner
+    return tok
+
+
+def modifies_landmark(goal: Token, p: Token) -> bool:
+    """ "into the small box inside the lid": a locative right behind a goal's landmark describes
+    that landmark, not a second goal of the action."""
+    end = max(t.i for t in goal.subtree)
+    return goal.lower_ in GOAL_PREPS and p.lower_ in LOCATIVE_PREPS and p.i == end + 1
+
+
+def inside_clause(tok: Token, verb: Token) -> bool:
+    """True when ``tok`` sits in a clause of its own under ``verb`` (not the verb's own phrase)."""
+    t = tok
+    while t.i != verb.i and t.head.i != t.i:
+        if t.dep_ in ("advcl", "relcl", "ccomp", "xcomp", "acl", "conj", "dep", "parataxis", "pcomp") and t.pos_ in ("VERB", "AUX"):
+            return True
+        t = t.head
+    return False
+
+
+def condition_of(verb: Token) -> str | None:
+    for c in verb.children:
+        if c.dep_ == "advcl" and any(m.lower_ in CONDITION_MARKS for m in c.children if m.dep_ in ("mark", "advmod")):
+            return " ".join(t.text for t in c.subtree)
+    return None
+
