@@ -16,6 +16,7 @@ import socket
 import threading
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from datetime import datetime, timedelta, timezone
 from typing import Any, Callable
 
@@ -123,8 +124,8 @@ def make_huey(settings: Settings) -> Huey:
     return huey
 
 
-def queue_file(settings: Settings):
-    from pathlib import Path
+def queue_file(settings: Settings) -> Path:
+    """The SqliteHuey file: COGITO_QUEUE_PATH, else beside the SQLite database."""
     if settings.queue_path:
         path = settings.queue_path
     else:

@@ -45,6 +45,16 @@ def _drop_schema(schema: str) -> None:
         conn.execute(f'DROP SCHEMA IF EXISTS "{schema}" CASCADE')
 
 
+def _fresh_postgres():
+    from app.db import dispose_all
+    if not POSTGRES_URL:
+        pytest.skip("COGITO_TEST_POSTGRES_URL is not set (.ci/run sets it when PostgreSQL answers on 127.0.0.1:5432)")
+    url, schema = _postgres_schema_url()
+    yield url
+    dispose_all()
+    _drop_schema(schema)
+
+
 @pytest.fixture(params=["sqlite", pytest.param("postgres", marks=pytest.mark.postgres)])
 def db_url(request, tmp_path):
     """An empty database URL, once on SQLite and once on PostgreSQL (skipped without it)."""
@@ -52,25 +62,14 @@ def db_url(request, tmp_path):
     if request.param == "sqlite":
         yield f"sqlite:///{tmp_path / 'cogito.db'}"
         dispose_all()
-        return
-    if not POSTGRES_URL:
-        pytest.skip("COGITO_TEST_POSTGRES_URL is not set (.ci/run sets it when PostgreSQL answers on 127.0.0.1:5432)")
-    url, schema = _postgres_schema_url()
-    yield url
-    dispose_all()
-    _drop_schema(schema)
+    else:
+        yield from _fresh_postgres()
 
 
 @pytest.fixture
 def postgres_url():
     """A fresh PostgreSQL schema's URL (skips without COGITO_TEST_POSTGRES_URL)."""
-    from app.db import dispose_all
-    if not POSTGRES_URL:
-        pytest.skip("COGITO_TEST_POSTGRES_URL is not set (.ci/run sets it when PostgreSQL answers on 127.0.0.1:5432)")
-    url, schema = _postgres_schema_url()
-    yield url
-    dispose_all()
-    _drop_schema(schema)
+    yield from _fresh_postgres()
 
 
 @pytest.fixture
