@@ -113,7 +113,8 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
 
 
 def failures_of(ins: Instr, step_index: int, text: str, has_concept: bool) -> list[ImportFailure]:
-    """Why ``ins`` cannot enter the knowledge base (empty when it can), as the paper counts."""
+    """Why ``ins`` cannot enter the knowledge base (empty when it can), as the paper counts.
+    (A disambiguation error needs the right answer to be seen: ``evaluate.py`` counts those.)"""
     words = [ins.verb] + [o.noun for o in ins.objects] + [o.noun for p in ins.preps for o in p.objects]
     no_entry = [w.lemma for w in words if not w.candidates]
     if no_entry:

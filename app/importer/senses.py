@@ -9,8 +9,9 @@ to its objects.  A candidate sense is scored by
 * whether WordNet's sense maps to a household concept at all (``app.kb.mapping``): nouns that name
   household things and verbs that name actions the robot knows are preferred;
 * for verbs, the original importer's statistics (``app.kb.disambiguation_data``): how often the
-  sense's action concept occurred with these prepositions, and whether the objects fit the range
-  of the concept's ``objectActedOn`` role;
+  sense's action concept occurred with these prepositions; and the ontology's completeness check:
+  a sense whose action has all its required roles filled by the objects and landmarks (with the
+  roles' ranges) is preferred ("set the table" without a goal is arranging, not putting);
 * WordNet's sense order (its frequency ranking) as the prior.
 """
 from __future__ import annotations
@@ -26,7 +27,7 @@ from app.importer.types import Instr, Obj, Prep, Word
 
 COUNTS_PATH = Path(__file__).with_name("data") / "sense_counts.json"
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
-_W_LEARNED, _W_MAPPED, _W_PREP, _W_RANGE, _W_COMPLETE = 3.0, 1.5, 1.0, 0.6, 0.8
+_W_LEARNED, _W_MAPPED, _W_PREP, _W_COMPLETE = 3.0, 1.5, 1.0, 0.8
 _ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence
 
 
@@ -147,7 +148,6 @@ class SenseDisambiguator:
     def verb(self, ins: Instr, objects: tuple[Obj, ...], annotated_preps: tuple[Prep, ...] = ()) -> Word:
         lemma = ins.verb.lemma
         preps = [p.word for p in ins.preps] or [""]
-        object_concepts = [o.noun.concept for o in objects if o.noun.concept]
         filled = self._filled_slots(ins, objects, annotated_preps)
         cands = [s.name() for s in self.wn.synsets(lemma, "v")]
         scored = []
@@ -159,7 +159,6 @@ class SenseDisambiguator:
             score = _W_LEARNED * (learned + learned_prep) / 2 + 1.0 / (rank + 1)
             if concept is not None:
                 score += _W_MAPPED + _W_PREP * self._prep_fit(concept, preps)
-                score += _W_RANGE * self._range_fit(concept, object_concepts)
                 # the ontology's completeness check as evidence: "set the table" (no goal) is not
                 # putting something somewhere but arranging it
                 score += _W_COMPLETE * (not self.onto.missing_roles(concept, filled))
@@ -200,12 +199,6 @@ class SenseDisambiguator:
         if prep == "":
             return max(n - sum(totals.values()), 1) / n
         return max(totals.get(prep, 0), 0.5) / n
-
-    def _range_fit(self, concept: str, object_concepts: list[str]) -> float:
-        if not object_concepts or "objectActedOn" not in self.onto.required_roles(concept):
-            return 0.0
-        missing = self.onto.missing_roles(concept, {"object": object_concepts})
-        return 0.0 if "objectActedOn" in missing else 1.0
 
     # --- instructions ---------------------------------------------------------------------
 

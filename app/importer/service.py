@@ -16,7 +16,7 @@ from dataclasses import dataclass, replace
 from app.importer.errors import ImporterError, NoInstructionsError
 from app.importer.formal import FormalBuilder, failures_of, refined_action, task_of
 from app.importer.parse import DEFAULT_MODEL, SemanticParser, load_pipeline
-from app.importer.types import FormalHowTo, ImportedStep, Instr, Obj
+from app.importer.types import FormalHowTo, ImportedStep, ImportFailure, Instr, Obj
 
 
 @dataclass(frozen=True)
@@ -61,6 +61,10 @@ class Importer:
                      for i in annotated if self.senses.is_command(i))
         return kept, parsed.antecedent
 
+    def _looks_like_command(self, text: str) -> bool:
+        first = next((w for w in text.split() if w.isalpha()), "")
+        return self.parser.lex.is_base_verb(first.lower())
+
     def _noun_concept(self, lemma: str) -> str | None:
         return self.senses.noun(lemma).concept
 
@@ -77,6 +81,9 @@ class Importer:
                 instrs, ante = self.instructions(detail, ante)
                 if instrs:
                     break
+            if not instrs and self._looks_like_command(step.text):
+                failures.append(ImportFailure("not_recognized", index, step.text,
+                                              "starts like a command but no instruction was recognized"))
             missing = []
             for ins in instrs:
                 action = builder.action(ins, index, step.text)

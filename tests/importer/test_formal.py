@@ -76,3 +76,9 @@ def test_task_from_the_title(importer):
 def test_no_instruction_at_all_is_an_error(importer):
     with pytest.raises(NoInstructionsError, match="no English instruction"):
         importer.import_steps("Notes", [StepText("The weather was nice."), StepText("Il fait beau.")])
+
+
+def test_a_command_that_was_not_recognized_is_reported(importer):
+    formal = importer.import_steps("T", [StepText("Put the cup on the table."),
+                                         StepText("Make sure the pan is hot.")])
+    assert [(f.kind, f.step_index) for f in formal.failures] == [("not_recognized", 2)]

@@ -38,3 +38,9 @@ def test_text_import_raises_only_importer_errors(text):
 @given(st.one_of(HTML, st.text(max_size=200)))
 def test_html_import_raises_only_importer_errors(html):
     _only_own_errors(import_html, html)
+
+
+def test_a_huge_single_line_is_handled():
+    text = "Put the cup on the table. " + "la " * 400_000      # beyond spaCy's max_length if parsed whole
+    formal = import_text(text)
+    assert [a.concept for a in formal.actions] == ["PuttingSomethingSomewhere"]

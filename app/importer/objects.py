@@ -1,0 +1,70 @@
+"""Objects (paper 001, sec. 3.1): ``Obj(noun, adjectives, preps, quantity)`` built bottom-up from a
+noun token -- "400 ml of milk" is milk with an amount, "the center of the place mat" nests."""
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+from spacy.tokens import Token
+
+from app.importer import quantity as Q
+from app.importer import syntax as S
+from app.importer.lexicon import Lexicon
+from app.importer.types import Obj, Prep, Word
+
+PRONOUNS = {"it", "them"}
+_WORDLIKE = re.compile(r"[A-Za-z][A-Za-z' -]*")
+
+
+class ObjectBuilder:
+    """Builds ``Obj`` values; a pronoun becomes a copy of its antecedent marked ``coref``."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lex = lexicon
+
+    def build(self, tok: Token, ante: Obj | None, depth: int = 0) -> tuple[Obj | None, set[int]]:
+        """``Obj(noun, adjectives, preps, quantity)`` for a noun token, following "400 ml of milk"."""
+        if tok.lower_ in PRONOUNS:
+            return (replace(ante, coref=True, quantity=None) if ante is not None else None), set()
+        if Q.glued(tok) is None and (tok.pos_ in ("PRON", "DET", "VERB", "AUX", "ADP", "SCONJ", "PUNCT", "NUM", "X", "SYM")
+                                     or not _WORDLIKE.fullmatch(tok.text) or depth > 4):
+            head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
+            if head is None:
+                return None, set()
+            return self.build(head, ante, depth + 1)
+        if not self.lex.has_noun(tok.lemma_.lower()):
+            head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
+            if head is not None:
+                return self.build(head, ante, depth + 1)
+        of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None) if of is not None else None
+        unit, glued = Q.unit_of(tok), Q.glued(tok)
+        if inner is not None and (glued or (unit and unit.kind in ("amount", "indefinite")) or Q.number_value(tok)):
+            obj, qtoks = self.build(inner, ante, depth + 1)
+            if obj is None:
+                return None, set()
+            if unit is not None and unit.kind == "indefinite":
+                return obj, qtoks
+            if glued is not None:
+                amount = replace(glued, of=obj.noun.lemma)
+            elif unit is not None:
+                counted = Q.count_of(tok, allow_article=True)
+                amount = Q.quant(*(counted or (1.0, None)), unit.name, obj.noun.lemma)
+            else:   # "a couple of drops of oil": the number word heads
+                amount = obj.quantity and replace(obj.quantity, value=Q.number_value(tok))
+            return replace(obj, quantity=amount or obj.quantity), qtoks | {tok.i}
+        lemma = self.lex.noun_lemma(tok.lemma_.lower(), tok.lower_)
+        counted = Q.count_of(tok, allow_article=False)
+        amount = Q.quant(counted[0], counted[1], "piece", lemma) if counted and not unit else None
+        if counted and unit and unit.kind == "amount":
+            amount = Q.quant(counted[0], counted[1], unit.name, lemma)
+        adjectives = tuple(c.lemma_.lower() for c in tok.children
+                           if c.dep_ in ("amod", "compound") and c.pos_ in ("ADJ", "NOUN", "PROPN", "VERB"))
+        preps = []
+        for p in tok.children:
+            if p.dep_ == "prep":
+                word, landmarks, kind = S.prep_parts(p, self.lex)
+                objs = tuple(o for o in (self.build(lm, ante, depth + 1)[0] for lm in landmarks) if o is not None)
+                if kind == "spatial" and objs:
+                    preps.append(Prep(word, objs))
+        return Obj(Word(lemma, "NOUN"), adjectives, tuple(preps), amount), ({tok.i} if amount else set())

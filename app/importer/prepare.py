@@ -1,0 +1,65 @@
+"""Preparing a step's spaCy document before the semantic parse.
+
+Two repairs of the small model's habits on imperatives, both meaning-preserving:
+
+* a capitalized sentence-initial verb is often tagged as a name ("Sear/NNP the steaks"): when WordNet
+  knows the word as a verb in its base form, it is lower-cased and the text parsed again (same length,
+  so every character offset still points into the original text);
+* WordNet noun compounds are merged into one token (place mat, frying pan, olive oil) when the
+  compound names a physical thing -- so "cold water" (WordNet: an unenthusiastic response) stays water.
+"""
+from __future__ import annotations
+
+from spacy.language import Language
+from spacy.tokens import Doc, Span
+
+from app.importer.lexicon import Lexicon
+
+
+def prepare_doc(nlp: Language, lex: Lexicon, text: str) -> Doc:
+    doc = nlp(text)
+    fixed = _lowercase_initial_verbs(lex, doc)
+    if fixed != text:
+        doc = nlp(fixed)
+    spans: list[Span] = []
+    taken: set[int] = set()
+    for i in range(len(doc)):
+        for n in (3, 2):
+            span = doc[i:i + n]
+            if len(span) == n and not taken & set(range(i, i + n)) and _is_compound(lex, span):
+                spans.append(span)
+                taken |= set(range(i, i + n))
+                break
+    with doc.retokenize() as retok:
+        for span in spans:
+            retok.merge(span, attrs={"LEMMA": lex.noun_lemma(_joined(span)), "POS": "NOUN", "TAG": "NN"})
+    return doc
+
+
+def _joined(span: Span) -> str:
+    return "_".join([t.lower_ for t in span[:-1]] + [span[-1].lemma_.lower()])
+
+
+def _lowercase_initial_verbs(lex: Lexicon, doc: Doc) -> str:
+    chars = list(doc.text)
+    for sent in doc.sents:
+        first = next((t for t in sent if t.is_alpha), None)
+        if first is None or first.pos_ in ("VERB", "AUX") or first.text == first.lower_:
+            continue
+        if lex.is_base_verb(first.lower_):
+            low = first.lower_ if first.is_upper else first.text[0].lower() + first.text[1:]
+            chars[first.idx:first.idx + len(first.text)] = list(low)
+    return "".join(chars)
+
+
+def _is_compound(lex: Lexicon, span: Span) -> bool:
+    if not all(t.is_alpha for t in span) or span[-1].pos_ in ("DET", "ADP", "PRON", "CCONJ", "PART"):
+        return False
+    after = span.doc[span.end] if span.end < len(span.doc) else None
+    if span[-1].pos_ == "AUX" and after is not None and after.pos_ in ("VERB", "AUX", "PART", "ADV"):
+        return False    # "the oil can be heated" is no oil can; "take the coffee can out" is one
+    if any(t.pos_ not in ("NOUN", "PROPN", "ADJ", "VERB") for t in span[:-1]) or any(t.is_sent_start for t in span[1:]):
+        return False
+    if span[0].i == span.sent.start and span[0].tag_ == "VB":   # the imperative verb itself
+        return False
+    return lex.physical_compound(_joined(span))
