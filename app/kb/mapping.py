@@ -34,7 +34,7 @@ class ConceptLink:
     concept: str
     via: str              # the synset whose direct link was used
     steps: int            # 0 for a direct link
-    source: str           # cogito | knowrob_addons | knowrob_addons+cogito
+    source: str           # cogito | cogito-subtree | knowrob_addons | knowrob_addons+cogito
 
 
 class ConceptMapping:

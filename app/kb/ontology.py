@@ -68,6 +68,7 @@ class Refinement:
     object_is_a: tuple[str, ...]
     goal_is_a: tuple[str, ...]
     priority: int
+    exact: bool = False   # only the sources themselves: a verb naming a narrower action keeps it
 
 
 def _name(node: rdflib.term.Node) -> str | None:
@@ -181,7 +182,8 @@ class Ontology:
         for node in g.subjects(RDF.type, CG.ActionRefinement):
             self._refinements.append(Refinement(
                 names(node, CG.refinesFrom), self._known(_name(g.value(node, CG.refinesTo)), "refinement"),
-                names(node, CG.whenObjectIsA), names(node, CG.whenGoalIsA), int(g.value(node, CG.priority))))
+                names(node, CG.whenObjectIsA), names(node, CG.whenGoalIsA), int(g.value(node, CG.priority)),
+                str(g.value(node, CG.refinesOnlyExactly)) == "true"))
         self._refinements.sort(key=lambda r: r.priority)
 
     def _read_physical(self, g: rdflib.Graph) -> None:
@@ -307,13 +309,17 @@ class Ontology:
 
         "put the dishes into the dishwasher": PuttingSomethingSomewhere -> LoadingADishwasher.
         Pass the classes of the direct objects (and of the wholes or noun modifiers they belong
-        to: "stove" of "stove top") and of the goal landmarks.  A rule applies when the action is a subclass of one of its sources and every condition it
+        to: "stove" of "stove top") and of the goal landmarks.  A rule applies when the action is a
+        subclass of one of its sources (an ``exact`` rule: one of the sources itself, so "rinse the
+        plates" stays Rinsing while "wash the plates" becomes WashingDishes) and every condition it
         states (object, goal) is met by at least one known class.
         """
         self._require(action_concept)
         objs = [c for c in object_classes if c in self._parents]
         goals = [c for c in goal_classes if c in self._parents]
         for rule in self._refinements:
+            if rule.exact and action_concept not in rule.sources:
+                continue
             if not any(self.is_a(action_concept, s) for s in rule.sources):
                 continue
             if self.is_a(action_concept, rule.target):

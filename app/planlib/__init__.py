@@ -9,6 +9,7 @@
 - :mod:`~app.planlib.serialize` -- canonical JSON;
 - :mod:`~app.planlib.methods` -- goal methods (the generic plans), data-driven;
 - :mod:`~app.planlib.generate` -- plans from the importer's formal instructions;
+- :mod:`~app.planlib.complete` -- the defaults stage of plan completion (discourse-context rules, recorded);
 - :mod:`~app.planlib.table_setting` -- the default table-setting plan (paper §6.2);
 - :mod:`~app.planlib.library` -- plan schemas and the plan library over a ``PlanStore``;
 - :mod:`~app.planlib.export` -- s-expression, py_trees behaviour tree, VirtualHome program.
@@ -17,7 +18,7 @@ Imports only :mod:`app.kb` and :mod:`app.importer.types`.
 """
 from app.planlib.designators import (ActionDesig, Designator, LocationDesig, Missing, ObjectDesig, Var,
                                      a_location, an_action, an_object, region_of, to_reach, to_see)
-from app.planlib.errors import (DesignatorError, ExportError, GenerationError, LibraryError, MethodError,
+from app.planlib.errors import (CompletionError, DesignatorError, ExportError, GenerationError, LibraryError, MethodError,
                                 NodeNotFound, NoSolution, PlanJSONError, PlanLibError, PlanStructureError)
 from app.planlib.occasions import (ROBOT, Achieve, Attached, Contact, Contains, GoalSpec, IsOpen, Loc,
                                    Moving, Not, ObjectInHand, ObjectVisible, Occasion, Perceive, Perform,
@@ -32,6 +33,7 @@ from app.planlib.tree import (PLAN_SCHEMA_VERSION, Param, Plan, bind_likely_lets
                               substitute_plan, unroll_for_each)
 from app.planlib.methods import METHODS, goal_key, goal_node, method, method_for
 from app.planlib.generate import goals_for_action, object_designator, plan_from_howto
+from app.planlib.complete import AppliedDefault, Completion, StillMissing, complete_plan
 from app.planlib.library import (ANY_SCENE, Command, LibraryEntry, PlanLibrary, PlanSchema, PlanStore,
                                  StoredPlan, signature_of)
 from app.planlib.table_setting import (default_table_setting_plan, seat_designator, table_setting_schema)
@@ -39,4 +41,4 @@ from app.planlib.export import export, to_behaviour_tree, to_sexpr, to_virtualho
 
 __all__ = [n for n in dir() if not n.startswith("_") and n not in {
     "designators", "errors", "occasions", "plan", "resolution", "rules", "serialize", "tree", "methods",
-    "generate", "library", "table_setting", "vocab"}]
+    "generate", "complete", "library", "table_setting", "vocab"}]

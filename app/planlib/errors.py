@@ -53,3 +53,7 @@ class LibraryError(PlanLibError):
 
 class ExportError(PlanLibError):
     """A plan cannot be rendered in the requested export format."""
+
+
+class CompletionError(PlanLibError):
+    """Plan completion cannot run: not a plan, or a malformed default rule in ``data/defaults.yaml``."""

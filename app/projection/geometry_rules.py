@@ -14,13 +14,17 @@ from app.projection.belief import BeliefState
 from app.projection.navmap import CLEARANCE, clearance, footprint_free
 from app.projection.placement import BasePose
 from app.projection.robot import RobotModel
-from app.projection.shapes2d import Rect
+from app.projection.shapes2d import Circle, Rect, intersects
 
 REACH_RADII = (0.5, 0.6, 0.7, 0.75, 0.8)
 SEE_RADII = (0.8, 1.0, 1.3, 1.6)
 ANGLE_OFFSETS = (0.0, 0.3, -0.3, 0.6, -0.6, 1.0, -1.0)
 MAX_POSES = 10
 DOCK = 0.5          # m of straight final approach (see pm_navigation._dock)
+PROBE = 0.005       # m: the centre point of an item placed beside a landmark (as a small disc)
+LEVEL = 0.15        # m: items whose top is this close to the landmark's share its level
+UNDER_TOL = 0.005   # m: an item whose top is this close to a landmark's bottom lies under it
+MAX_STEPS = 4       # items stepped past to find a free spot beside a landmark
 
 
 def unit(a: float) -> tuple[float, float]:
@@ -168,3 +172,44 @@ def _poses(robot: RobotModel, point, dirs, obstacles, bounds, purpose) -> tuple[
             if len(out) >= 2 * MAX_POSES:
                 break
     return tuple(p for _, _, p in sorted(out)[:MAX_POSES])
+
+
+# --- free spots beside a landmark ----------------------------------------------------------
+def ground(belief: BeliefState, eid: str | None) -> set[str]:
+    """The landmark and the items under it (a napkin and place mat below a fork): they never block
+    a spot beside it.  Under = its footprint holds the landmark's centre and its top is not above
+    the landmark's bottom (the belief's supports name the table, not the mat in between)."""
+    if eid not in belief.objects_:
+        return set()
+    lm = belief.objects_[eid]
+    bottom = lm.pose[2] - lm.geom.size[2] / 2
+    centre = Circle(lm.pose[0], lm.pose[1], 0.001)
+    return {eid} | {o.id for o in belief.objects_.values()
+                    if o.support is not None and o.top <= bottom + UNDER_TOL and intersects(centre, o.shape())}
+
+
+def taken(belief: BeliefState, p, ground: set[str]):
+    """The believed item on the landmark's level whose footprint holds the point ``p``, if any."""
+    probe = Circle(p[0], p[1], PROBE)
+    for o in belief.objects_.values():
+        if o.id in ground or o.id == belief.placing or o.support is None or abs(o.top - p[2]) > LEVEL:
+            continue
+        if intersects(probe, o.shape()):
+            return o
+    return None
+
+
+def first_free(belief: BeliefState, u: tuple[float, float], p, dist: float, ground: set[str],
+               clearance_: float) -> float:
+    """How far along ``u`` from ``p`` the nearest free spot is, starting at ``dist``: "right of the
+    fork" with the plate there means right of the plate too (a direction names a half-plane; the
+    item goes to its nearest free spot).  ``clearance_`` is the placed item's half extent plus a gap."""
+    for _ in range(MAX_STEPS):
+        hit = taken(belief, (p[0] + u[0] * dist, p[1] + u[1] * dist, p[2]), ground)
+        if hit is None:
+            return dist
+        hx, hy, _ = entity_point(belief, hit.id)
+        along = (hx - p[0]) * u[0] + (hy - p[1]) * u[1]
+        dist = max(dist, along + half_extent(belief, hit.id, u) + clearance_)
+        ground = ground | {hit.id}
+    return dist

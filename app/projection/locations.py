@@ -148,9 +148,14 @@ def _region_point(reg, d: LocationDesig, belief: BeliefState, frame: _Frame) -> 
         scale = 1.0 if region in ("corner", "edge", "top", "back", "front", "bottom", "end", "rim") else 0.5
         if region in ("center", "centre", "middle", "surface"):
             fx = lx = 0
-        px = x + frame.f[0] * fx * hf * scale + frame.l[0] * lx * hl * scale
-        py = y + frame.f[1] * fx * hf * scale + frame.l[1] * lx * hl * scale
-        yield eid, (px, py, z)
+        sides = (lx,)
+        if region == "side" and lx == 0 and fx == 0:
+            sides = (1, -1)                # "the side" of a thing: its left or right half, the free one first
+        points = [(x + frame.f[0] * fx * hf * scale + frame.l[0] * s * hl * scale,
+                   y + frame.f[1] * fx * hf * scale + frame.l[1] * s * hl * scale, z) for s in sides]
+        ground = G.ground(belief, eid)
+        for p in sorted(points, key=lambda p: G.taken(belief, p, ground) is not None):
+            yield eid, p
 
 
 def _contributions(reg, rel: str, value, belief: BeliefState, frame: _Frame) -> list[tuple]:
@@ -201,12 +206,16 @@ def _offsets(rel, lm, p, eid, belief, frame: _Frame, ref) -> list[tuple]:
             **{r: [frame.f] for r in BEHIND}, **{r: [(-frame.f[0], -frame.f[1])] for r in FRONT},
             **{r: [frame.l, (-frame.l[0], -frame.l[1])] for r in SIDE},
             **{r: [(-frame.l[0], -frame.l[1]), frame.l, frame.f, (-frame.f[0], -frame.f[1])] for r in NEAR}}
-    out = []
+    out, later = [], []
+    ground = G.ground(belief, ref)
     for u in dirs.get(rel, []):
         gap = GAP if eid is not None else 0.0
         dist = G.half_extent(belief, eid, u) + _placed_extent(belief, frame, u) + gap
-        out.append((lm, (p[0] + u[0] * dist, p[1] + u[1] * dist, p[2]), None, ref))
-    return out
+        free = G.first_free(belief, u, p, dist, ground, _placed_extent(belief, frame, u) + GAP)
+        out.append((lm, (p[0] + u[0] * free, p[1] + u[1] * free, p[2]), None, ref))
+        if free != dist:                   # the adjacent spot (on what is there) stays a next solution
+            later.append((lm, (p[0] + u[0] * dist, p[1] + u[1] * dist, p[2]), None, ref))
+    return out + later
 
 
 def _frame_of(reg, d: LocationDesig, belief: BeliefState) -> _Frame:

@@ -31,6 +31,18 @@ def test_direct_links_best_first(mapping) -> None:
     assert "place_mat.n.01" in synsets_for_concept("PlaceMat")
 
 
+def test_household_subtrees_are_linked_directly(mapping) -> None:
+    # every hyponym of a household subtree root gets its closest linked hypernym's concepts...
+    link = mapping.link("linguine.n.01")
+    assert (link.concept, link.via, link.steps, link.source) == ("Pasta", "linguine.n.01", 0, "cogito-subtree")
+    # ...so the household sense of a word is known as such: oat the grain, not the grass
+    assert mapping.concepts_for_synset("oat.n.02") == ("CerealFood",)
+    assert mapping.concepts_for_synset("oat.n.01") == ()
+    # pruned branches stay out: WordNet files wheeled vehicles under container
+    assert mapping.concepts_for_synset("car.n.01") == ()
+    assert mapping.concepts_for_synset("bicycle.n.01") == ()
+
+
 def test_original_links_are_kept_where_household(mapping) -> None:
     assert mapping.link("frying_pan.n.01").source == "knowrob_addons"
     assert mapping.concept_for_synset("frying_pan.n.01") == "Skillet"
@@ -39,11 +51,11 @@ def test_original_links_are_kept_where_household(mapping) -> None:
 
 
 def test_hypernym_fallback(mapping) -> None:
-    link = mapping.link("linguine.n.01")
-    assert (link.concept, link.via, link.steps) == ("Pasta", "pasta.n.02", 1)
+    link = mapping.link("fern.n.01")   # plants are not materialized: fern -> ... -> plant.n.02
+    assert (link.concept, link.via, link.steps) == ("Plant", "plant.n.02", 3)
     assert mapping.concept_for_synset("baguette.n.01") == "Bread"
     assert mapping.concept_for_synset("dice.v.01") == "CuttingSomething"
-    assert mapping.concept_for_synset("linguine.n.01", fallback=False) is None
+    assert mapping.concept_for_synset("fern.n.01", fallback=False) is None
     assert mapping.concept_for_synset("jupiter.n.01") is None
     with pytest.raises(UnknownSynsetError, match="cup.n.99"):
         mapping.concept_for_synset("cup.n.99")

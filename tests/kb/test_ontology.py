@@ -145,9 +145,23 @@ def test_refine_action_by_object_and_goal(onto) -> None:
     assert onto.refine_action("CookingFood", ["Pasta"]) == "BoilingFood"
     assert onto.refine_action("CoveringSomething", ["StoveTopCookingPot"]) == "ClosingSomething"
     assert onto.refine_action("CoveringSomething", ["Cake"]) == "CoveringSomething"
+    # eggs are scrambled or fried as often as boiled: cooking them stays cooking
+    assert onto.refine_action("CookingFood", ["Egg-Foodstuff"]) == "CookingFood"
+    # pouring onto food, soil or a surface is not pouring into a container
+    assert onto.refine_action("PouringSomethingInto", ["Water"], ["Soil"]) == "PouringSomethingOnto"
+    assert onto.refine_action("PouringSomethingInto", ["Water"], ["StoveTopCookingPot"]) == "PouringSomethingInto"
+
     assert onto.refine_action("IntrinsicStateChangeEvent", ["Water"], ["BoilingPoint"]) == "Boiling"
     # Unknown or missing classes never trigger a rule.
     assert onto.refine_action(put, [None], [None, "NoSuchClass"]) == put
+
+
+def test_exact_refinement_keeps_narrower_verbs(onto) -> None:
+    # "wash the plates" is washing dishes; "rinse" / "scrub the plates" keep the narrower action
+    assert onto.refine_action("Washing", ["DinnerPlate"]) == "WashingDishes"
+    assert onto.refine_action("Cleaning", ["DinnerPlate"]) == "WashingDishes"
+    assert onto.refine_action("Rinsing", ["DinnerPlate"]) == "Rinsing"
+    assert onto.refine_action("Scrubbing", ["DrinkingGlass"]) == "Scrubbing"
 
 
 def test_labels(onto) -> None:

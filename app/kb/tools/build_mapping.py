@@ -7,7 +7,12 @@ Sources, strongest first:
 2. ``curated_mappings.tsv`` wildcards ``lemma.pos.*``: every sense of the lemma whose hypernym
    closure reaches the domain of the first concept (``artifact.n.01`` for objects; food,
    beverage or produce for foods), so "glass" gets its drinking-glass sense, not the material;
-3. the original importer's 298 links (``wn30_to_cyc.tsv``, knowrob_addons comp_ehow
+3. ``curated_mappings.tsv`` subtrees ``synset/**``: every hyponym of a household subtree root
+   (food, tableware, kitchen utensil, ...) without a link of its own gets its closest linked
+   hypernym's concepts (source ``cogito-subtree``), so the disambiguator's preference for
+   household senses also knows "oat" the grain from "oat" the grass; ``!synset/**`` keeps a
+   branch out (WordNet files vehicles under container);
+4. the original importer's 298 links (``wn30_to_cyc.tsv``, knowrob_addons comp_ehow
    ``cyccache.xml``, BSD, converted to WordNet 3.0 through CILI, CC BY 4.0), keeping only the
    Cyc concepts the household ontology defines; a row with none left is dropped and listed.
 Every synset is looked up in WordNet (offset and name must agree) and every concept in the
@@ -51,6 +56,8 @@ class MappingBuilder:
         self._curated(curated)
 
     def _domain(self, concept: str) -> set[str] | None:
+        if not self.onto.has_class(concept):  # reported by _concepts
+            return None
         if self.onto.is_a(concept, "FoodOrDrinkOrIngredient") or self.onto.is_a(concept, "Water"):
             return FOOD_DOMAIN
         if self.onto.is_a(concept, "HouseholdObject"):
@@ -87,11 +94,14 @@ class MappingBuilder:
                     self.notes.append(f"seed {name} -> {row['cyc_concepts']}: not a household concept, dropped")
 
     def _curated(self, path: Path) -> None:
-        explicit, wildcard = [], []
+        explicit, wildcard, subtrees, pruned = [], [], [], []
         for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
             if not line.strip() or line.startswith("#"):
                 continue
             target, concepts_text = line.split("\t")[:2]
+            if target.endswith("/**"):
+                (pruned if target.startswith("!") else subtrees).append((number, target.lstrip("!")[:-3]))
+                continue
             if concepts_text.strip() == "-":  # a wrong seed link, removed on purpose
                 if self.rows.pop(target, None) is None:
                     self.errors.append(f"curated line {number}: {target} is not a seed link to remove")
@@ -118,6 +128,39 @@ class MappingBuilder:
                 self.notes.append(f"curated line {number}: {name} ({synset.definition()}) is outside "
                                   f"the usual domain of {concepts[0]}")
             self._put(name, concepts)
+        skip = {s.name() for n, name in pruned if (s := self._synset(name, f"curated line {n}"))}
+        for number, root in subtrees:
+            self._subtree(number, root, skip)
+
+    def _subtree(self, number: int, root_name: str, skip: set[str]) -> None:
+        """Link every hyponym of ``root_name`` without a row to its closest linked hypernym's
+        concepts, nearest levels first (so a linked "pasta" passes its concept on to "linguine")."""
+        root = self._synset(root_name, f"curated line {number}")
+        if root is None:
+            return
+        if root.name() not in self.rows:
+            self.errors.append(f"curated line {number}: subtree root {root_name} has no link")
+            return
+        level, seen = [root], {root}
+        while level:
+            level = sorted({h for s in level for h in s.hyponyms() if h.name() not in skip} - seen,
+                           key=lambda s: s.name())
+            seen.update(level)
+            waiting = list(level)
+            while waiting:  # a synset also reached by a longer path waits for that parent's row
+                later = []
+                for synset in waiting:
+                    if synset.name() in self.rows:
+                        continue
+                    parents = sorted((h for h in synset.hypernyms() if h.name() in self.rows),
+                                     key=lambda h: h.name())
+                    if parents:
+                        self.rows[synset.name()] = (self.rows[parents[0].name()][0], "cogito-subtree")
+                    else:
+                        later.append(synset)
+                if len(later) == len(waiting):
+                    break
+                waiting = later
 
     def _put(self, name: str, concepts: tuple[str, ...]) -> None:
         old = self.rows.get(name)

@@ -307,6 +307,53 @@ classes:
   Standing: [VoluntaryBodyMovement]
   Preparing: [PreparingFoodOrDrink]
   Making: [PreparingFoodOrDrink]
+  Watering: {parents: [FluidFlow-Translation], label: "watering (plants)"}
+  # --- household verb vocabulary KnowRob lacks (cooking, cleaning, laundry, plant care) ---------
+  Spilling: {parents: [FluidFlow-Translation], label: "spilling"}
+  RollingSomething: {parents: [ActionOnObject], label: "rolling (dough), rolling out"}
+  BroilingFood: [CookingFood]
+  PoachingFood: {parents: [BoilingFood], label: "poaching: cooking in simmering liquid"}
+  SearingFood: [FryingFood]
+  RemovingCoreOrPit: {parents: [RemovingSomething, PreparingFoodOrDrink], label: "coring, pitting, seeding"}
+  LockingSomething: [ClosingSomething]
+  UnlockingSomething: [OpeningSomething]
+  TiltingAnObject: [TurningAnObject]
+  Polishing: [Cleaning]
+  Dusting: [Cleaning]
+  Disinfecting: [Cleaning]
+  Ironing: {parents: [ActionOnObject], label: "ironing clothes"}
+  SortingObjects: [ArrangingObjects]
+  SeparatingSomething: {parents: [ActionOnObject], label: "separating, pulling apart"}
+  Counting: [Measuring]
+  Planting: {parents: [ActionOnObject], label: "planting, sowing"}
+  Repotting: {parents: [ActionOnObject], label: "repotting a plant"}
+  Pruning: [CuttingSomething]
+  Fertilizing: {parents: [ActionOnObject], label: "fertilizing plants"}
+  Digging: [ActionOnObject]
+  Weeding: [RemovingSomething]
+  Harvesting: [Collecting]
+  Packing: [PuttingSomethingSomewhere]
+  AttachingSomething: {parents: [ActionOnObject], label: "attaching, fastening, tying"}
+  SealingSomething: [ClosingSomething]
+
+  # --- plant care, body parts, wrapping, messes -------------------------------------------------
+  PlantPart: {parents: [HouseholdObject], label: "part of a plant: leaf, flower, stem"}
+  Leaf-PlantPart: {parents: [PlantPart], label: "leaf"}
+  Flower-PlantPart: {parents: [PlantPart], label: "flower, blossom"}
+  Stem-PlantPart: {parents: [PlantPart], label: "stem, stalk"}
+  Soil: {parents: [Granular], label: "soil, potting soil, earth"}
+  Flowerpot: {parents: [ContainerArtifact], label: "flowerpot, plant pot"}
+  WateringCan: {parents: [ContainerArtifact], label: "watering can"}
+  WindowSill: {parents: [Surface-Household], label: "windowsill"}
+  WrappingMaterial: {parents: [HouseholdObject], label: "plastic wrap, aluminium foil, wax paper"}
+  Spill: {parents: [Dirtiness], label: "spilled liquid"}
+  Root-PlantPart: {parents: [PlantPart], label: "root"}
+  Fertilizer: {parents: [HouseholdObject], label: "fertilizer, plant food"}
+  Garden: {parents: [Location-Household], label: "garden, flower bed"}
+  Drain-Pipe: {parents: [PlumbingFixture], label: "drain, plughole"}
+  ClothesHanger: {parents: [HouseholdObject], label: "clothes hanger, coat hanger"}
+  IroningBoard: {parents: [FurniturePiece], label: "ironing board"}
+  Plunger: {parents: [PhysicalDevice], label: "plunger, piston (of a French press, a pump)"}
 
 extra_parents:
   HeatingDevice: [HeatSource]
@@ -324,7 +371,8 @@ household_roots:
                     PersonalProduct, StationeryProduct, TextileArtifact, CommunicationDevice,
                     HolderGripper, Tablet-Pellet, Garbage, Content, Vapor, IceCube, Ice,
                     Water, GaseousTangibleThing, LiquidTangibleThing, Granular, PlumbingFixture,
-                    HardCopyInformationBearingObject, PortalCovering, Bathtub]
+                    HardCopyInformationBearingObject, PortalCovering, Bathtub, Plant,
+                    AnimalBodyPart]
   HouseholdRegion: [SurfaceRegion-Tangible, Cavity, Line-Mark, Portion, PhysicalPartOfObject,
                     RoomInAConstruction, Place-Setting, Seat-Place, Location-Household,
                     DiningArea, Surface-Household, Direction, WallOfAConstruction]
@@ -497,7 +545,8 @@ prepositions:
 
 # refinements: an action concept read from the verb becomes a more specific one when its object
 # or goal landmark is an instance of one of the listed classes ("put the dishes into the
-# dishwasher" is LoadingADishwasher).  The first matching rule wins.
+# dishwasher" is LoadingADishwasher).  The first matching rule wins.  exact: the rule refines only
+# its sources themselves, not their subclasses (a verb that names a narrower action keeps it).
 refinements:
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher]}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, object_is_a: [Dishwasher]}
@@ -509,11 +558,12 @@ refinements:
   - {from: [ControllingAPhysicalDevice], to: TurningOnHeatingDevice, object_is_a: [HeatSource], goal_is_a: [HeatLevel]}
   - {from: [IntrinsicStateChangeEvent, CausingToBeInACertainCondition, HeatingProcess], to: Boiling, goal_is_a: [BoilingPoint]}
   - {from: [MaintainingCondition, LeavingAsIs], to: Steeping, goal_is_a: [LiquidTangibleThing, Water], object_is_a: [TeaBag, TeaLeaves, FoodOrDrinkOrIngredient]}
-  - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice, Egg-Chickens, Egg-Foodstuff]}
+  - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice]}
+  - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_is_a: [FoodOrDrinkOrIngredient, Plant, PlantPart, Soil, Dirtiness, FurniturePiece, SurfaceRegion-Tangible, Surface-Household]}
   - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container]}
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion]}
   - {from: [Drying], to: DryingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
-  - {from: [Cleaning, Washing], to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
+  - {from: [Cleaning, Washing], exact: true, to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
 
 # physical: real-world extent (x = length, y = width, z = height, metres; a cylinder's x and y are
 # its diameter), mass in kg and the collision shape the projection builds.  Classes without an
