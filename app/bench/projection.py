@@ -51,16 +51,19 @@ def _howto_plan():
     return done.plan, note
 
 
-def _cases():
+def _default_cases():
     from app.planlib.table_setting import default_table_setting_plan
 
     four, two = default_table_setting_plan(SEATS), default_table_setting_plan(SEATS[:2])
+    return [("default-4p-kitchen", four, "kitchen"), ("default-4p-living-room", four, "living-room"),
+            ("default-2p-kitchen", two, "kitchen"), ("default-2p-living-room", two, "living-room")]
+
+
+def _howto_cases():
     howto, note = _howto_plan()
-    cases = [("default-4p-kitchen", four, "kitchen"), ("default-4p-living-room", four, "living-room"),
-             ("default-2p-kitchen", two, "kitchen"), ("default-2p-living-room", two, "living-room")]
-    if howto is not None:
-        cases += [("howto-1p-kitchen", howto, "kitchen"), ("howto-1p-living-room", howto, "living-room")]
-    return cases, note
+    if howto is None:
+        return [], note
+    return [("howto-1p-kitchen", howto, "kitchen"), ("howto-1p-living-room", howto, "living-room")], note
 
 
 def _measure(plan, scene: str) -> dict:
@@ -106,14 +109,18 @@ def _pool_throughput(plan, n: int = 8) -> dict:
 def run(as_json: bool = False) -> dict:
     cases = {}
     plans = {}
-    case_list, howto_note = _cases()
-    for name, plan, scene in case_list:
+    for name, plan, scene in _default_cases():
         cases[name] = _measure(plan, scene)
         plans[name] = (plan, scene)
+    # Peak RSS of the projections alone: read before the how-to import loads spaCy and WordNet.
+    peak_mb = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+    howto_cases, howto_note = _howto_cases()
+    for name, plan, scene in howto_cases:
+        cases[name] = _measure(plan, scene)
     main = cases["default-4p-kitchen"]
     out = {"projected_s": main["projected_s"], "wall_s": main["wall_s"],
            "realtime_factor": main["realtime_factor"],
-           "peak_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+           "peak_mb": peak_mb,
            "heap_peak_mb": _heap_peak(*plans["default-4p-kitchen"]),
            "target_factor": TARGET_FACTOR, "meets_target": main["realtime_factor"] >= TARGET_FACTOR,
            "runs": RUNS, "cases": cases, "howto_chain": howto_note,

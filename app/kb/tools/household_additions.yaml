@@ -353,6 +353,7 @@ classes:
   Drain-Pipe: {parents: [PlumbingFixture], label: "drain, plughole"}
   ClothesHanger: {parents: [HouseholdObject], label: "clothes hanger, coat hanger"}
   IroningBoard: {parents: [FurniturePiece], label: "ironing board"}
+  Press-Device: {parents: [FoodOrDrinkPreparationDevice], label: "press: French press, garlic press, citrus press"}
   Plunger: {parents: [PhysicalDevice], label: "plunger, piston (of a French press, a pump)"}
 
 extra_parents:
