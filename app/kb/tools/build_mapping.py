@@ -129,35 +129,44 @@ class MappingBuilder:
                                   f"the usual domain of {concepts[0]}")
             self._put(name, concepts)
         skip = {s.name() for n, name in pruned if (s := self._synset(name, f"curated line {n}"))}
+        linked = {lemma for name in self.rows if name.split(".")[1] == "n"
+                  for lemma in self.wn.synset(name).lemma_names()}
         for number, root in subtrees:
-            self._subtree(number, root, skip)
+            self._subtree(number, root, skip, linked)
 
-    def _subtree(self, number: int, root_name: str, skip: set[str]) -> None:
+    def _subtree(self, number: int, root_name: str, skip: set[str], linked: set[str]) -> None:
         """Link every hyponym of ``root_name`` without a row to its closest linked hypernym's
-        concepts, nearest levels first (so a linked "pasta" passes its concept on to "linguine")."""
+        concepts, nearest levels first (so a linked "pasta" passes its concept on to "linguine").
+        A synset one of whose words already has a curated household sense gets no row: the
+        subtree supplies senses for words that have none ("oat"), it does not outvote a
+        curated one ("mixer" the appliance, not the soda)."""
         root = self._synset(root_name, f"curated line {number}")
         if root is None:
             return
         if root.name() not in self.rows:
             self.errors.append(f"curated line {number}: subtree root {root_name} has no link")
             return
+        inherited = {root.name(): self.rows[root.name()][0]}
         level, seen = [root], {root}
         while level:
             level = sorted({h for s in level for h in s.hyponyms() if h.name() not in skip} - seen,
                            key=lambda s: s.name())
             seen.update(level)
             waiting = list(level)
-            while waiting:  # a synset also reached by a longer path waits for that parent's row
+            while waiting:  # a synset also reached by a longer path waits for that parent's concepts
                 later = []
                 for synset in waiting:
-                    if synset.name() in self.rows:
+                    name = synset.name()
+                    if name in self.rows and name not in inherited:
+                        inherited[name] = self.rows[name][0]
                         continue
-                    parents = sorted((h for h in synset.hypernyms() if h.name() in self.rows),
-                                     key=lambda h: h.name())
-                    if parents:
-                        self.rows[synset.name()] = (self.rows[parents[0].name()][0], "cogito-subtree")
-                    else:
+                    parents = sorted(h.name() for h in synset.hypernyms() if h.name() in inherited)
+                    if not parents:
                         later.append(synset)
+                        continue
+                    inherited[name] = inherited[parents[0]]
+                    if not linked & set(synset.lemma_names()):
+                        self.rows[name] = (inherited[name], "cogito-subtree")
                 if len(later) == len(waiting):
                     break
                 waiting = later

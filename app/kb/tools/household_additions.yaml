@@ -560,6 +560,7 @@ refinements:
   - {from: [IntrinsicStateChangeEvent, CausingToBeInACertainCondition, HeatingProcess], to: Boiling, goal_is_a: [BoilingPoint]}
   - {from: [MaintainingCondition, LeavingAsIs], to: Steeping, goal_is_a: [LiquidTangibleThing, Water], object_is_a: [TeaBag, TeaLeaves, FoodOrDrinkOrIngredient]}
   - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice]}
+  - {from: [CookingFood], to: BoilingFood, goal_is_a: [Water]}
   - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_is_a: [FoodOrDrinkOrIngredient, Plant, PlantPart, Soil, Dirtiness, FurniturePiece, SurfaceRegion-Tangible, Surface-Household]}
   - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container]}
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion]}
