@@ -85,11 +85,13 @@ def worker(workers: Optional[int] = typer.Option(None, min=1, help="worker proce
     """Run a job consumer only (Huey, worker processes, plus the janitor that retries orphaned jobs)."""
     import logging
 
+    import app.pipeline
     from app.jobs import run_consumer
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     settings = _settings()
     if settings.queue_backend == "immediate":
         _fail("COGITO_QUEUE_BACKEND=immediate runs jobs inside the API; there is nothing to consume")
+    app.pipeline.warm_up(settings)   # load the models once; the forked workers share them
     run_consumer(settings, workers)
 
 # --- import (importer) -------------------------------------------------------------------

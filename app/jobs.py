@@ -56,10 +56,6 @@ def job_handler(kind: str) -> Callable[[Handler], Handler]:
     return register
 
 
-def _load_handlers() -> None:
-    import app.pipeline  # noqa: F401  (registers the job kinds)
-
-
 def worker_id() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
@@ -157,9 +153,7 @@ def _enqueue(job_id: str) -> None:
 def submit_job(session: Session, kind: str, request: dict[str, Any]) -> Job:
     """Create the job row, commit it, then enqueue; the janitor re-enqueues if the enqueue is lost."""
     if kind not in HANDLERS:
-        _load_handlers()
-    if kind not in HANDLERS:
-        raise ValueError(f"unknown job kind {kind!r}")
+        raise ValueError(f"unknown job kind {kind!r} (registered: {', '.join(sorted(HANDLERS)) or 'none'})")
     job = Job(kind=kind, request=request, state=JobState.queued, stage="queued")
     session.add(job)
     session.commit()
@@ -192,7 +186,6 @@ def claim(settings: Settings, job_id: str, worker: str) -> int | None:
 
 
 def run_job(job_id: str, settings: Settings) -> None:
-    _load_handlers()
     me = worker_id()
     attempt = claim(settings, job_id, me)
     if attempt is None:
@@ -203,6 +196,9 @@ def run_job(job_id: str, settings: Settings) -> None:
         kind, request = job.kind, dict(job.request)
     if attempt > settings.job_max_attempts:
         _fail(settings, job_id, me, attempt, f"gave up after {attempt - 1} attempts (worker died or crashed each time)")
+        return
+    if kind not in HANDLERS:
+        _fail(settings, job_id, me, attempt, f"this worker has no handler for jobs of kind {kind!r}")
         return
     ctx = JobContext(job_id=job_id, attempt=attempt, worker=me, settings=settings)
     stop = threading.Event()
@@ -304,11 +300,10 @@ def recover_orphans(settings: Settings) -> list[str]:
 
 
 def run_consumer(settings: Settings, workers: int | None = None) -> None:
-    """``cogito worker``: Huey's consumer with worker processes plus the janitor thread."""
+    """``cogito worker``: Huey's consumer with worker processes plus the janitor thread.
+
+    The caller imports the module that registers the handlers (``app.pipeline``) first."""
     huey = get_huey()
-    _load_handlers()
-    import app.pipeline
-    app.pipeline.warm_up(settings)   # forked workers share the loaded models copy-on-write
     dispose_all()  # the forked workers must not inherit pooled connections
     recover_orphans(settings)
 

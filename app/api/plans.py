@@ -11,8 +11,8 @@ from app.api.deps import SessionDep, SettingsDep
 from app.api.schemas import (ErrorOut, JobAccepted, PlanCreate, PlanCreated, PlanOut, PlanPage, VersionDetail,
                              VersionOut)
 from app.jobs import submit_job, wait_for
-from app.models import JobState
-from app.models import PlanStatus
+from app.models import JobState, PlanStatus
+from app.pipeline import PLAN_JOB  # also registers the job handlers
 
 router = APIRouter(prefix="/plans", tags=["plans"])
 NOT_FOUND = {404: {"model": ErrorOut, "description": "no such plan or version"}}
@@ -25,7 +25,6 @@ def create_plan(body: PlanCreate, session: SessionDep, settings: SettingsDep,
                 wait: Annotated[float, Query(ge=0, le=120, description="seconds to wait for the result")] = 0):
     from fastapi.responses import JSONResponse
 
-    from app.pipeline import PLAN_JOB
     job = submit_job(session, PLAN_JOB, body.model_dump())
     status_url = f"/api/v1/jobs/{job.id}"
     if wait > 0 or job.state in (JobState.succeeded, JobState.failed):

@@ -10,6 +10,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from app import repository as repo
 from app.api.deps import SessionDep
 from app.api.schemas import ErrorOut, JobAccepted
+from app.jobs import submit_job
+from app.pipeline import RELEARN_JOB
 from app.probcog.schemas import ProbcogQueryRequest, ProbcogQueryResponse
 
 router = APIRouter(prefix="/probcog", tags=["probcog"])
@@ -80,8 +82,6 @@ def add_observations(name: str, body: ObservationsIn, session: SessionDep):
 @router.post("/models/{name}/relearn", status_code=202, response_model=JobAccepted, responses=BAD,
              summary="Relearn a model from the shipped and the stored observations (a job)")
 def relearn(name: str, session: SessionDep):
-    from app.jobs import submit_job
-    from app.pipeline import RELEARN_JOB
     from app.probcog.service import BUILTIN_MODELS
     if name not in BUILTIN_MODELS:
         return JSONResponse({"detail": f"unknown model {name!r} (known: {', '.join(BUILTIN_MODELS)})"},

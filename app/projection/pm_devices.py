@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 
-from app.importer.types import Quant
+from app.planlib.designators import Quant  # the importer's amount type, as plans carry it
 from app.projection import failures as F
 from app.projection import furniture as fz
 from app.projection.sim import Sim

@@ -38,6 +38,11 @@ def test_household_subtrees_are_linked_directly(mapping) -> None:
     # ...so the household sense of a word is known as such: oat the grain, not the grass
     assert mapping.concepts_for_synset("oat.n.02") == ("CerealFood",)
     assert mapping.concepts_for_synset("oat.n.01") == ()
+    # ...but never outvotes a curated household sense of the same word: "mixer" the appliance
+    # is linked, so "mixer" the soda gets no row of its own (its concept still comes by fallback)
+    assert mapping.concepts_for_synset("mixer.n.04") == ("ElectricMixer",)
+    assert mapping.concepts_for_synset("mixer.n.02") == ()
+    assert mapping.concept_for_synset("mixer.n.02") == "Drink"
     # pruned branches stay out: WordNet files wheeled vehicles under container
     assert mapping.concepts_for_synset("car.n.01") == ()
     assert mapping.concepts_for_synset("bicycle.n.01") == ()

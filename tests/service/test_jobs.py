@@ -81,6 +81,7 @@ def test_private_url_fails_the_job_before_any_connection(client, service_env, mo
 
 
 def test_janitor_requeues_a_job_whose_lease_ran_out(service_env):
+    import app.pipeline  # noqa: F401  (registers the plan job)
     from app.jobs import recover_orphans
     with session_scope(service_env.database_url) as s:
         job = Job(kind="plan", request={"text": STEPS}, state=JobState.running, attempts=1, worker="elsewhere:1",

@@ -333,6 +333,7 @@ classes:
   Weeding: [RemovingSomething]
   Harvesting: [Collecting]
   Packing: [PuttingSomethingSomewhere]
+  TouchingSomething: {parents: [ActionOnObject], label: "touching"}
   AttachingSomething: {parents: [ActionOnObject], label: "attaching, fastening, tying"}
   SealingSomething: [ClosingSomething]
 
