@@ -107,7 +107,7 @@ class Plan(Base):
 
     id: Mapped[int] = mapped_column(primary_key=True)
     task_concept: Mapped[str] = mapped_column(String(200))
-    signature: Mapped[str] = mapped_column(String(500), default="")   # "meal=breakfast;persons=3"
+    signature: Mapped[str] = mapped_column(String(500), default="")   # parameter names, "meal,persons"
     scene: Mapped[str] = mapped_column(String(100), default="")
     title: Mapped[str] = mapped_column(String(500), default="")
     status: Mapped[PlanStatus] = mapped_column(_enum(PlanStatus, "plan_status"), default=PlanStatus.imported)

@@ -35,6 +35,12 @@ class PlanRequest:
                    persons=tuple(ctx.get("persons") or ()), meal=ctx.get("meal"), scene=ctx.get("scene") or "kitchen")
 
     @property
+    def signature(self) -> str:
+        """The command's parameter signature in the plan library's form ("meal,persons")."""
+        from app.planlib.library import signature_of
+        return signature_of([name for name, given in (("persons", self.persons), ("meal", self.meal)) if given])
+
+    @property
     def source(self) -> str:
         import hashlib
         if self.url:
@@ -86,9 +92,8 @@ def run_plan_job(ctx: JobContext, data: dict[str, Any]) -> None:
                                   steps=[s.text for s in formal.steps])
         repo.add_formal_instructions(session, howto, task_concept=formal.task, formal=formal_to_json(formal),
                                      missing_roles={k: list(v) for k, v in formal.missing.items()})
-        row = repo.create_plan(session, task_concept=formal.task, signature=repo.signature_of(
-            {"persons": list(request.persons), "meal": request.meal} if request.persons or request.meal else None),
-            scene=request.scene, title=formal.title, howto_id=howto.id, status=PlanStatus.imported)
+        row = repo.create_plan(session, task_concept=formal.task, signature=request.signature,
+                               scene=request.scene, title=formal.title, howto_id=howto.id, status=PlanStatus.imported)
         version = repo.add_version(session, row, plan_json=plan_json)
         return {"plan_id": row.id, "version": version.version, "howto_id": howto.id,
                 "actions": len(formal.actions), "status": PlanStatus.imported.value}

@@ -30,19 +30,6 @@ class Page:
     offset: int
 
 
-def signature_of(params: dict[str, Any] | None) -> str:
-    """A canonical parameter signature ("meal=breakfast;persons=3") so equal commands match."""
-    if not params:
-        return ""
-    parts = []
-    for key in sorted(params):
-        value = params[key]
-        if isinstance(value, (list, tuple)):
-            value = len(value) if key == "persons" else ",".join(map(str, value))
-        parts.append(f"{key}={value}")
-    return ";".join(parts)
-
-
 # --- how-tos ----------------------------------------------------------------------------
 
 

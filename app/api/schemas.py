@@ -15,7 +15,7 @@ class ErrorOut(BaseModel):
 
 class PlanOut(BaseModel):
     model_config = ConfigDict(from_attributes=True, json_schema_extra={"examples": [{
-        "id": 7, "task_concept": "SettingATable", "signature": "meal=breakfast;persons=3", "scene": "kitchen",
+        "id": 7, "task_concept": "SettingATable", "signature": "meal,persons", "scene": "kitchen",
         "title": "How to Set a Table", "status": "optimized", "howto_id": 3, "latest_version": 4,
         "created_at": "2026-12-13T10:00:00Z", "updated_at": "2026-12-13T10:00:09Z"}]})
 

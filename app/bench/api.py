@@ -81,7 +81,7 @@ def fill(url: str, n: int, seed: int = 7) -> None:
         for i in range(n):
             task = rnd.choice(TASKS)
             persons = rnd.randint(1, 6)
-            plan = repo.create_plan(s, task_concept=task, signature=f"meal=breakfast;persons={persons}",
+            plan = repo.create_plan(s, task_concept=task, signature="meal,persons" if persons > 1 else "persons",
                                     scene=rnd.choice(SCENES), title=f"How to {task} #{i}",
                                     status=rnd.choice(statuses))
             repo.add_version(s, plan, plan_json={"task": task, "persons": persons}, projected_duration=200.0)

@@ -8,7 +8,7 @@ from app.models import PlanStatus, PlanVersion
 
 
 def _plan(session, **kw):
-    defaults = dict(task_concept="SettingATable", signature="meal=breakfast;persons=3", scene="kitchen",
+    defaults = dict(task_concept="SettingATable", signature="meal,persons", scene="kitchen",
                     title="How to Set a Table")
     defaults.update(kw)
     return repo.create_plan(session, **defaults)
@@ -64,11 +64,10 @@ def test_filters_pages_and_totals(migrated_url):
 
 def test_lookup_by_command_prefers_optimized(migrated_url):
     with session_scope(migrated_url) as s:
-        sig = repo.signature_of({"persons": ["Anna", "Bert"], "meal": "breakfast"})
-        assert sig == "meal=breakfast;persons=2"
+        sig = "meal,persons"
         a = _plan(s, signature=sig, status=PlanStatus.imported)
         b = _plan(s, signature=sig, status=PlanStatus.optimized)
-        _plan(s, signature="meal=dinner;persons=2")
+        _plan(s, signature="persons")
         found = repo.find_plans_by_command(s, "SettingATable", sig, "kitchen")
         assert [p.id for p in found] == [b.id, a.id]
 
