@@ -1,7 +1,8 @@
 """The whole chain in one place: URL/text → formal instructions → plan → plan library.
 
-Stages built so far: import (fetch, extract, parse, senses, concepts) and plan generation.
-Parameter inference (probcog) and the criticize–revise planner (projection, flaws,
+Stages built so far: import (fetch, extract, parse, senses, concepts), plan generation and the
+recorded defaults of plan completion (version 2 of a plan when any default was applied).
+Parameter inference (probcog's likely-let) and the criticize–revise planner (projection, flaws,
 transformations) join here when their issues land; until then a plan made by a job is stored
 with status ``imported`` and no projected duration — it has not been run in simulation.
 """
@@ -72,6 +73,7 @@ def formal_to_json(formal) -> dict[str, Any]:
 def run_plan_job(ctx: JobContext, data: dict[str, Any]) -> None:
     from app import repository as repo
     from app.importer.errors import ImporterError
+    from app.planlib.complete import complete_plan
     from app.planlib.generate import plan_from_howto
     from app.planlib.serialize import plan_to_dict
 
@@ -84,8 +86,12 @@ def run_plan_job(ctx: JobContext, data: dict[str, Any]) -> None:
     ctx.progress("import", 0.5, f"{len(formal.actions)} actions from {len(formal.steps)} steps",
                  {"actions": len(formal.actions), "missing": {k: list(v) for k, v in formal.missing.items()}})
     plan = plan_from_howto(formal)
-    plan_json = plan_to_dict(plan)
-    ctx.progress("plan", 0.8, "plan generated from the formal instructions")
+    completion = complete_plan(plan)
+    defaults = [{"rule": a.rule, "node": a.node_id, "role": a.role, "explanation": a.explanation}
+                for a in completion.applied]
+    missing = [{"node": m.node_id, "role": m.role} for m in completion.still_missing]
+    ctx.progress("plan", 0.8, f"plan generated; {len(defaults)} defaults filled, {len(missing)} gaps left",
+                 {"defaults": defaults, "still_missing": missing})
 
     def write(session) -> dict[str, Any]:
         howto = repo.upsert_howto(session, source=request.source, title=formal.title,
@@ -94,9 +100,12 @@ def run_plan_job(ctx: JobContext, data: dict[str, Any]) -> None:
                                      missing_roles={k: list(v) for k, v in formal.missing.items()})
         row = repo.create_plan(session, task_concept=formal.task, signature=request.signature,
                                scene=request.scene, title=formal.title, howto_id=howto.id, status=PlanStatus.imported)
-        version = repo.add_version(session, row, plan_json=plan_json)
+        version = repo.add_version(session, row, plan_json=plan_to_dict(plan), flaws=missing)
+        if defaults:  # the completed plan is a version of its own: every fill is a recorded rule application
+            version = repo.add_version(session, row, plan_json=plan_to_dict(completion.plan), parent_version=1,
+                                       flaws=missing, transformations=defaults)
         return {"plan_id": row.id, "version": version.version, "howto_id": howto.id,
-                "actions": len(formal.actions), "status": PlanStatus.imported.value}
+                "actions": len(formal.actions), "defaults": len(defaults), "status": PlanStatus.imported.value}
 
     ctx.commit_result(write)
 

@@ -1,6 +1,7 @@
 """Jobs: progress, failures with their reason, and a worker killed mid-job losing nothing."""
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -46,6 +47,20 @@ def test_job_success_records_events_and_plan(client, service_env):
     stages = [line.split('"stage": "')[1].split('"')[0] for line in text.splitlines() if line.startswith("data: {\"seq")]
     assert stages[0] == "running" and "import" in stages and "plan" in stages and stages[-1] == "done"
     assert text.rstrip().endswith('{"state": "succeeded"}')
+
+
+def test_plan_job_records_the_defaults_it_filled(client, service_env):
+    steps = "Place the place mat in front of the chair.\nPlace the napkin to the left of the center of the place mat.\n" \
+            "Place the plate in the center.\n"
+    r = client.post("/api/v1/plans", json={"text": steps, "title": "How to Set a Table"}, params={"wait": 30})
+    assert r.status_code == 201, r.text
+    plan_id = r.json()["plan"]["id"]
+    versions = client.get(f"/api/v1/plans/{plan_id}/versions").json()
+    assert [v["version"] for v in versions] == [1, 2] and versions[1]["parent_version"] == 1
+    (fill,) = versions[1]["transformations"]
+    assert fill["rule"] == "region-landmark-from-discourse" and fill["explanation"]
+    assert '"$": "Missing"' in json.dumps(client.get(f"/api/v1/plans/{plan_id}/versions/1").json()["plan_json"])
+    assert '"$": "Missing"' not in json.dumps(client.get(f"/api/v1/plans/{plan_id}/versions/2").json()["plan_json"])
 
 
 def test_failed_job_says_why_and_stores_nothing(client, service_env):
