@@ -59,8 +59,9 @@ def test_plan_job_records_the_defaults_it_filled(client, service_env):
     assert [v["version"] for v in versions] == [1, 2] and versions[1]["parent_version"] == 1
     (fill,) = versions[1]["transformations"]
     assert fill["rule"] == "region-landmark-from-discourse" and fill["explanation"]
-    assert '"$": "Missing"' in json.dumps(client.get(f"/api/v1/plans/{plan_id}/versions/1").json()["plan_json"])
-    assert '"$": "Missing"' not in json.dumps(client.get(f"/api/v1/plans/{plan_id}/versions/2").json()["plan_json"])
+    gap = '"role": "of"'  # the Missing marker of "the center" (of what?)
+    assert gap in json.dumps(client.get(f"/api/v1/plans/{plan_id}/versions/1").json()["plan_json"])
+    assert gap not in json.dumps(client.get(f"/api/v1/plans/{plan_id}/versions/2").json()["plan_json"])
 
 
 def test_failed_job_says_why_and_stores_nothing(client, service_env):
