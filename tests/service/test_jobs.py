@@ -171,6 +171,7 @@ def _wait(predicate, timeout, what):
 @pytest.mark.slow
 @pytest.mark.parametrize("backend", list(_backends()))
 def test_worker_killed_mid_job_loses_nothing(backend, tmp_path, monkeypatch, request):
+    import app.pipeline  # noqa: F401  (registers the plan job)
     from app.config import get_settings
     from app.jobs import reset_queue, submit_job
     from app.migrate import upgrade

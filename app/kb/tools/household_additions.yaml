@@ -355,6 +355,12 @@ classes:
   ClothesHanger: {parents: [HouseholdObject], label: "clothes hanger, coat hanger"}
   IroningBoard: {parents: [FurniturePiece], label: "ironing board"}
   Press-Device: {parents: [FoodOrDrinkPreparationDevice], label: "press: French press, garlic press, citrus press"}
+  FoodPart: {parents: [FoodOrDrinkOrIngredient], label: "part of a food that is often removed: peel, rind, shell, core, pit, crust"}
+  Topping-Food: {parents: [FoodOrDrinkOrIngredient], label: "topping, frosting, glaze"}
+  Thermometer: {parents: [PhysicalDevice], label: "thermometer"}
+  Clothesline: {parents: [HouseholdObject], label: "clothesline"}
+  Clothespin: {parents: [HouseholdObject], label: "clothespin, clothes peg"}
+  GardenTool: {parents: [HouseholdObject], label: "garden tool: sprinkler, hose, trowel"}
   Plunger: {parents: [PhysicalDevice], label: "plunger, piston (of a French press, a pump)"}
 
 extra_parents:
