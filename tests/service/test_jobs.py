@@ -216,8 +216,9 @@ def test_worker_killed_mid_job_loses_nothing(backend, tmp_path, monkeypatch, req
         job = _job(url, job_id)
         assert job.state == JobState.succeeded, job.error
         assert job.attempts == 2
-        for model in (HowTo, FormalInstructions, Plan, PlanVersion):
+        for model in (HowTo, FormalInstructions, Plan):
             assert _count(url, model) == 1, model.__name__
+        assert _count(url, PlanVersion) == job.result["version"]   # one run's versions, not two runs'
         with session_scope(url) as s:
             attempts = set(s.scalars(select(JobEvent.attempt).where(JobEvent.job_id == job_id)))
         assert attempts == {1, 2}
