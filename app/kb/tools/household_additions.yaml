@@ -556,6 +556,7 @@ prepositions:
 # dishwasher" is LoadingADishwasher).  The first matching rule wins.  exact: the rule refines only
 # its sources themselves, not their subclasses (a verb that names a narrower action keeps it).
 refinements:
+  - {from: [ArrangingObjects], to: SettingATable, object_is_a: [Table-PieceOfFurniture], exact: true}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher]}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, object_is_a: [Dishwasher]}
   - {from: [PuttingSomethingSomewhere], to: PuttingIntoARefrigerator, goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer]}
