@@ -104,14 +104,13 @@ def import_cmd(source: str = typer.Argument(..., help="a URL (http:// or https:/
     """Import a how-to and print its formal instructions (methodForAction / actionSequence)."""
     from app.importer.errors import ImporterError
     from app.importer.render import howto_json, render_howto
-    from app.importer.service import import_html, import_text, import_url
+    from app.importer.service import import_html, import_text
+    from app.pipeline import import_url_with
 
     settings = _settings()
     try:
         if source.startswith(("http://", "https://")):
-            formal = import_url(source, allow_hosts=settings.allow_hosts, timeout_connect=settings.fetch_timeout_connect,
-                                timeout_read=settings.fetch_timeout_read, max_bytes=settings.fetch_max_bytes,
-                                max_redirects=settings.fetch_max_redirects, model=settings.spacy_model)
+            formal = import_url_with(settings, source)
         else:
             path = Path(source)
             if not path.is_file():
@@ -120,7 +119,9 @@ def import_cmd(source: str = typer.Argument(..., help="a URL (http:// or https:/
             if path.suffix.lower() in (".html", ".htm"):
                 formal = import_html(text, str(path), model=settings.spacy_model)
             else:
-                formal = import_text(text, model=settings.spacy_model)
+                # a plain-text how-to has no title line: its file name is the best title we have
+                formal = import_text(text, title=path.stem.replace("_", " ").replace("-", " ").capitalize(),
+                                     model=settings.spacy_model)
     except ImporterError as err:
         _fail(str(err))
     if as_json:

@@ -49,13 +49,19 @@ class PlanRequest:
         return "text:" + hashlib.sha256((self.text or "").encode()).hexdigest()
 
 
+def import_url_with(settings: Settings, url: str):
+    """Fetch and import a how-to with the service's fetch limits and allow-list."""
+    from app.importer.service import import_url
+    return import_url(url, allow_hosts=settings.allow_hosts, timeout_connect=settings.fetch_timeout_connect,
+                      timeout_read=settings.fetch_timeout_read, max_bytes=settings.fetch_max_bytes,
+                      max_redirects=settings.fetch_max_redirects, model=settings.spacy_model)
+
+
 def import_howto(request: PlanRequest, settings: Settings):
     """The importer stage: a FormalHowTo, or an ImporterError saying what was wrong."""
-    from app.importer.service import import_text, import_url
+    from app.importer.service import import_text
     if request.url:
-        return import_url(request.url, allow_hosts=settings.allow_hosts, timeout_connect=settings.fetch_timeout_connect,
-                          timeout_read=settings.fetch_timeout_read, max_bytes=settings.fetch_max_bytes,
-                          max_redirects=settings.fetch_max_redirects, model=settings.spacy_model)
+        return import_url_with(settings, request.url)
     return import_text(request.text or "", title=request.title, model=settings.spacy_model)
 
 
