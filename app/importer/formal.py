@@ -97,6 +97,9 @@ class FormalBuilder:
             missing_roles=self.onto.missing_roles(concept, filled), step_index=step_index, text=text)
 
 
+_NOT_GOALS = frozenset({"source", "instrument", "time", "part"})
+
+
 def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | None]) -> str | None:
     """The action concept the objects and goals call for: putting dishes into a dishwasher is
     ``LoadingADishwasher``; turning on a kettle (or the top of a stove) ``TurningOnHeatingDevice``.
@@ -107,8 +110,10 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
     objects = [o.noun.concept for o in ins.objects]
     objects += [noun_concept(a) for o in ins.objects for a in o.adjectives]
     objects += [p.noun.concept for o in ins.objects for q in o.preps if q.word == "of" for p in q.objects]
-    goals = [o.noun.concept for p in ins.preps for o in p.objects]
-    goals += [noun_concept(a) for p in ins.preps for o in p.objects for a in o.adjectives]
+    # only where the thing ends up is a goal: "wipe the crumbs from the table with a sponge" has none
+    places = [p for p in ins.preps if getattr(ontology.preposition(p.word), "kind", "goal") not in _NOT_GOALS]
+    goals = [o.noun.concept for p in places for o in p.objects]
+    goals += [noun_concept(a) for p in places for o in p.objects for a in o.adjectives]
     return ontology.refine_action(concept, objects, goals)
 
 

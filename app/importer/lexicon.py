@@ -50,9 +50,15 @@ class Lexicon:
     def _noun_lemma(self, lemma: str, surface: str = "") -> str:
         """WordNet's noun lemma: spaCy's lemma, else the word as written ("clothes", whose spaCy
         lemma is the verb "clothe"), else WordNet's own morphology."""
-        for form in (lemma, surface):
-            if form and self.wn.lemmas(form, "n"):
-                return form
+        known = [f for f in (lemma, surface) if f and self.wn.lemmas(f, "n")]
+        if known and surface and not self.physical(known[0]):
+            # "leaves": spaCy's lemma "leave" is a leave of absence; a plural that WordNet reads
+            # as a physical thing ("leaf") is that thing
+            physical = [c for c in self.wn._morphy(surface, "n") if self.physical(c)]
+            if physical:
+                return physical[0]
+        if known:
+            return known[0]
         return self.wn.morphy(surface or lemma, "n") or self.wn.morphy(lemma, "n") or lemma
 
     def _verb_lemma(self, lemma: str) -> str:
@@ -63,6 +69,10 @@ class Lexicon:
     def _is_base_verb(self, word: str) -> bool:
         """A verb in its base form (a sentence-initial one is then the imperative verb)."""
         return word.isalpha() and bool(self.wn.lemmas(word, "v")) and self.wn.morphy(word, "v") == word
+
+    def physical(self, lemma: str) -> bool:
+        """Some noun sense of the word names a thing a robot can touch."""
+        return any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
 
     def _physical_compound(self, lemma: str) -> bool:
         return "_" in lemma and any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
@@ -93,9 +103,9 @@ class Lexicon:
     def circumstantial(self, prep: str, landmark: Token) -> bool:
         """A prepositional phrase that is no post-condition: "to your taste", "keep in mind", "for
         each person", "at the earliest time" (manner, beneficiary, time)."""
-        lemma = self.noun_lemma(landmark.lemma_.lower())
+        lemma = self.noun_lemma(landmark.lemma_.lower(), landmark.lower_)
         names = self.lexnames(lemma)
-        if not names:
+        if not names or landmark.pos_ == "PRON":     # "over it" is about its antecedent
             return False
         if any(c.dep_ == "poss" for c in landmark.children) and names[0] not in _LOCATIVE:
             return True

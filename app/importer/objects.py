@@ -68,3 +68,17 @@ class ObjectBuilder:
                 if kind == "spatial" and objs:
                     preps.append(Prep(word, objs))
         return Obj(Word(lemma, "NOUN"), adjectives, tuple(preps), amount), ({tok.i} if amount else set())
+
+    def antecedent(self, tok: Token, prior: Obj | None, ante: Obj | None) -> Obj | None:
+        """What "it" refers to: the object of the previous instruction of this step, else a noun
+        earlier in the sentence ("when the pasta is done, taste it"), else the previous step's."""
+        if tok.lower_ not in PRONOUNS or prior is not None:
+            return prior or ante
+        # "if you are packing it for lunch, wrap it": a repeated pronoun refers to what the first did
+        first = next((t for t in tok.sent if t.lower_ == tok.lower_), tok)
+        for t in reversed(tok.sent[: first.i - tok.sent.start]):
+            if t.pos_ in ("NOUN", "PROPN", "ADJ") and t.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj"):
+                obj, _ = self.build(t, None)
+                if obj is not None and (self.lex.physical(obj.noun.lemma) or not self.lex.has_noun(obj.noun.lemma)):
+                    return obj
+        return ante

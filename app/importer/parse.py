@@ -30,7 +30,7 @@ from spacy.tokens import Doc, Span, Token
 from app.importer import quantity as Q
 from app.importer import syntax as S
 from app.importer.lexicon import Lexicon
-from app.importer.objects import PRONOUNS, ObjectBuilder
+from app.importer.objects import ObjectBuilder
 from app.importer.prepare import prepare_doc
 from app.importer.types import Instr, Obj, Prep, Quant, Word
 
@@ -66,6 +66,7 @@ class _Instr:
     offset: int = 0
     last_arg: tuple[int, list[Obj]] | None = None   # (token index, list) a coordinated noun joins
     idiom: bool = False     # a manner phrase was dropped ("to taste", "in mind")
+    prior: Obj | None = None    # the object of the step's previous instruction, for "pour water over it"
 
     def freeze(self) -> Instr:
         return Instr(
@@ -136,18 +137,22 @@ class SemanticParser:
             mine.append(b)
             if b.objects:
                 ante = replace(b.objects[0], coref=False)
-        _share_objects(mine)
+        S.share_objects(mine)
         return ante
 
     def _repair(self, sent: Span) -> tuple[Token, Token | None, bool]:
         """The sentence's verb: the root, or a sentence-initial verb the tagger missed (then also
         the noun it was taken to modify, which is its object: "open/ADJ dishwasher/ROOT")."""
+        root = sent.root
+        if root.pos_ not in ("VERB", "AUX") and self.lex.is_base_verb(root.lower_) and any(c.dep_ == "dobj" for c in root.children):
+            return root, None, True     # "once it boils, lower/JJR the eggs ...": only a verb takes an object
         first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")), None)
-        if first is None or first.pos_ in ("VERB", "AUX") or not self.lex.is_base_verb(first.lower_):
+        if first is None or first.pos_ == "AUX" or not self.lex.is_base_verb(first.lower_):
             return sent.root, None, False
         if first.dep_ == "ROOT":
-            return first, None, True
-        if first.head.dep_ == "ROOT" and first.dep_ in ("amod", "compound", "nmod") and first.head.pos_ in ("NOUN", "PROPN"):
+            return first, None, first.pos_ != "VERB"
+        if first.head.dep_ == "ROOT" and first.dep_ in ("amod", "compound", "nmod", "punct", "dep") \
+                and first.head.pos_ in ("NOUN", "PROPN") and first.i < first.head.i:
             return first, first.head, True
         return sent.root, None, False
 
@@ -189,7 +194,10 @@ class SemanticParser:
             nodes = [tok] + ([tok.head] if repaired and tok.head.i != tok.i else [])
             for node in nodes:
                 for child in node.children:
-                    if child.dep_ in ("dep", "parataxis") or (child.dep_ == "conj" and imperative):
+                    if child.dep_ in ("dep", "parataxis") and (imperative or S.new_clause(child)) \
+                            or (child.dep_ == "conj" and imperative) \
+                            or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
+                            or (imperative and S.leading_command(child)):
                         queue.extend(self._verb_like(child))
                     elif child.dep_ == "advmod" and imperative:
                         queue.extend(self._verb_like(child)[1:] if child.pos_ == "VERB" else self._verb_like(child))
@@ -201,12 +209,15 @@ class SemanticParser:
     def _verb_like(self, tok: Token) -> list[tuple[Token, bool]]:
         if tok.pos_ in ("VERB", "AUX"):
             return [(tok, False)]
+        if self.lex.is_base_verb(tok.lower_) and any(c.dep_ == "dobj" for c in tok.children):
+            return [(tok, True)]    # "unplug the toaster and empty/ADJ the tray": only a verb takes an object
         # a verb coordinated behind a noun or adverb the parser hung on the verb
         # ("slice in half, quarters, or leave whole"; "remove the pot immediately and pour ...")
         return [(c, False) for c in tok.children if c.dep_ == "conj" and c.pos_ == "VERB"]
 
     def _is_imperative(self, tok: Token, repaired: bool, allow_be: bool = False) -> bool:
-        if (tok.lemma_.lower() == "be" and not allow_be) or any(c.dep_ in _SUBJECTS for c in tok.children):
+        if (tok.lemma_.lower() == "be" and not allow_be) or any(c.dep_ in _SUBJECTS and not S.comma_before(c, tok)
+                                                                  for c in tok.children):
             return False
         modals = _MODALS - {"to"} if tok.dep_ == "xcomp" else _MODALS    # "try to use ..." was chosen above
         if any(c.dep_ in ("aux", "auxpass") and c.lower_ in modals for c in tok.children):
@@ -214,34 +225,35 @@ class SemanticParser:
         # "put", "cut", "spread": past forms spelled like the base form are read as imperatives, and
         # so is a sentence-initial base form the tagger took for a past ("Lay" as the past of "lie")
         return repaired or tok.tag_ in ("VB", "VBP") or (allow_be and tok.tag_ == "VB") or (tok.tag_ in ("VBD", "VBN") and (
-            tok.lower_ == tok.lemma_.lower() or (tok.i == tok.sent.start and self.lex.is_base_verb(tok.lower_))))
+            tok.lower_ == tok.lemma_.lower() or (S.clause_initial(tok) and self.lex.is_base_verb(tok.lower_))))
 
     # --- one instruction --------------------------------------------------------------------
 
     def _instruction(self, verb: Token, repaired: bool, forced_object: Token | None,
                      built: list[_Instr], ante: Obj | None) -> _Instr | None:
-        base_form = repaired or (verb.tag_ in ("VBD", "VBN") and verb.i == verb.sent.start)
+        base_form = repaired or (verb.tag_ in ("VBD", "VBN") and S.clause_initial(verb))
         lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
         particles = [c for c in verb.children if c.dep_ == "prt"
-                     or (c.dep_ == "advmod" and c.lower_ in _ADVERB_PARTICLES and c.i == verb.i + 1)
+                     or (c.dep_ == "advmod" and c.lower_ in _ADVERB_PARTICLES and S.after_verb_or_object(verb, c))
                      or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
                          and self.lex.has_verb(f"{lemma}_{c.lower_}"))]    # "turn the grill on"
         for prt in particles:
             phrasal = f"{lemma}_{prt.lower_}"
             if self.lex.has_verb(phrasal):
                 lemma = phrasal
-        prep_toks = [c for c in verb.children if c.dep_ == "prep" and all(c.i != p.i for p in particles)]
+        prep_toks = [c for c in verb.children if (c.dep_ == "prep" or (c.dep_ == "dative" and c.pos_ == "ADP"))
+                     and all(c.i != p.i for p in particles)]    # "bring to a boil": "to" taken for a dative
         lemma, dobjs = self._object_tokens(verb, lemma, bool(particles), prep_toks, forced_object)
         b = _Instr(verb=verb, lemma=lemma, offset=verb.idx)
         b.negated = any(c.dep_ == "neg" for c in verb.children)
         b.condition = S.condition_of(verb)
-        prior = next((x.objects[0] for x in reversed(built) if x.objects), None)
+        prior = b.prior = next((x.objects[0] for x in reversed(built) if x.objects), None)
         # the direct objects
         for d in dobjs:
             for tok in S.coordinated(d):
                 if self.lex.adjective_like(tok):
                     continue        # "leave whole": an object complement, not a thing acted on
-                obj, qtoks = self.objects.build(tok, self._antecedent(tok, prior, ante))
+                obj, qtoks = self.objects.build(tok, self.objects.antecedent(tok, prior, ante))
                 if obj is None:
                     continue
                 b.objects.append(obj)
@@ -249,7 +261,7 @@ class SemanticParser:
                 if obj.quantity is not None:
                     b.quantities.append(obj.quantity)
             b.last_arg = (d.i, b.objects)
-            for owner in [d] + [c for c in d.children if c.dep_ in ("amod", "advmod", "appos")]:
+            for owner in S.coordinated(d) + [c for c in d.children if c.dep_ in ("amod", "advmod", "appos")]:
                 prep_toks += [c for c in owner.children if c.dep_ == "prep" and c.lower_ != "of"]
         return self._finish(b, verb, prep_toks, ante)
 
@@ -271,9 +283,11 @@ class SemanticParser:
                     dobjs = pobjs
                     prep_toks.remove(p)
                     break
-        if not dobjs and lemma in _CAUSATIVES:
-            # "let the dough rest for an hour": the dough is what the instruction is about
-            complement = next((c for c in verb.children if c.dep_ in ("ccomp", "xcomp")
+        if not dobjs:
+            # "let the dough rest for an hour", "pat the chicken dry": the dough, the chicken is what
+            # the instruction is about (a small clause after a causative verb, or a resulting state)
+            complement = next((c for c in verb.children if (c.dep_ in ("ccomp", "xcomp") and lemma in _CAUSATIVES
+                                                            or c.dep_ in ("ccomp", "xcomp", "amod", "acomp", "oprd") and c.pos_ == "ADJ")
                                and any(s.dep_ == "nsubj" and s.left_edge.i == verb.i + 1 for s in c.children)), None)
             if complement is not None:
                 dobjs = [s for s in complement.children if s.dep_ == "nsubj"]
@@ -292,7 +306,8 @@ class SemanticParser:
                       and a.pos_ in ("ADV", "ADJ") for p in a.children if p.dep_ == "prep"]
         previous: Token | None = None
         for p in sorted(prep_toks, key=lambda t: t.i):
-            if previous is not None and S.modifies_landmark(previous, p):
+            if previous is not None and S.modifies_landmark(previous, p) or S.elliptic_condition(p) \
+                    or (p.lower_ == "for" and p.i < verb.i):     # "for best results, use ...": a purpose
                 continue
             self._add_prep(b, p, ante)
             previous = p
@@ -328,7 +343,7 @@ class SemanticParser:
                     return
         objs: list[Obj] = []
         for lm in landmarks:
-            obj, qtoks = self.objects.build(lm, ante)
+            obj, qtoks = self.objects.build(lm, self.objects.antecedent(lm, b.prior, ante))
             if obj is not None and self.lex.circumstantial(word, lm):
                 b.idiom = True
                 continue
@@ -343,26 +358,13 @@ class SemanticParser:
             b.last_arg = (landmarks[0].i, objs)
         for lm in landmarks:
             stuff = S.content(lm)
-            if self.lex.is_substance(stuff.lemma_.lower()):
-                # "with a pinch of soda in a small pan to a boil": a substance has no place of its own
-                # in an instruction; the place and the goal belong to the action
-                for q in stuff.children:
-                    if q.dep_ == "prep" and q.lower_ != "of":
-                        self._add_prep(b, q, ante)
-
-    # --- objects --------------------------------------------------------------------------
-
-    def _antecedent(self, tok: Token, prior: Obj | None, ante: Obj | None) -> Obj | None:
-        """What "it" refers to: the object of the previous instruction of this step, else a noun
-        earlier in the sentence ("when the pasta is done, taste it"), else the previous step's."""
-        if tok.lower_ not in PRONOUNS or prior is not None:
-            return prior or ante
-        for t in reversed(tok.sent[: tok.i - tok.sent.start]):
-            if t.pos_ in ("NOUN", "PROPN") and t.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj"):
-                obj, _ = self.objects.build(t, None)
-                if obj is not None:
-                    return obj
-        return ante
+            substance = self.lex.is_substance(stuff.lemma_.lower())
+            # "with a pinch of soda in a small pan to a boil": a substance has no place of its own
+            # in an instruction; the place and the goal belong to the action, and so does a phrase
+            # that cannot describe a place ("to a boil over medium heat": heat is no thing)
+            for q in stuff.children:
+                if q.dep_ == "prep" and q.lower_ != "of" and (substance or S.names_no_thing(q, self.lex)):
+                    self._add_prep(b, q, ante)
 
     # --- parentheticals -------------------------------------------------------------------
 
@@ -395,12 +397,3 @@ class SemanticParser:
             self._add_prep(host, root, ante)
         return ante
 
-
-def _share_objects(instructions: list[_Instr]) -> None:
-    """"Peel and slice the carrots": two verbs joined by a conjunction share the object."""
-    ordered = sorted(instructions, key=lambda b: b.verb.i)
-    for a, b in zip(ordered, ordered[1:]):
-        between = a.verb.doc[a.verb.i + 1:b.verb.i]
-        if not a.objects and not a.preps and b.objects and b.verb.head.i == a.verb.i and b.verb.dep_ == "conj" \
-                and all(t.pos_ in ("CCONJ", "PUNCT") for t in between):
-            a.objects = [replace(o, quantity=None) for o in b.objects]

@@ -27,6 +27,8 @@ from app.importer.types import Instr, Obj, Prep, Word
 
 COUNTS_PATH = Path(__file__).with_name("data") / "sense_counts.json"
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
+_ABSTRACT = {"noun.act", "noun.event", "noun.feeling", "noun.cognition", "noun.communication", "noun.time",
+             "noun.motive"}    # what no robot can act on
 _W_LEARNED, _W_MAPPED, _W_PREP, _W_COMPLETE = 3.0, 1.5, 1.0, 0.8
 _ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence
 
@@ -118,10 +120,26 @@ class SenseDisambiguator:
         return word
 
     def obj(self, o: Obj) -> Obj:
+        o = self._decompose(o)
         noun = self.noun(o.noun.lemma)
         if o.adjectives and noun.synset:
             noun = replace(noun, concept=self._concept_for_modifiers(noun, o.adjectives))
         return replace(o, noun=noun, preps=tuple(self.prep(p) for p in o.preps))
+
+    def _decompose(self, o: Obj) -> Obj:
+        """ "fresh water": a compound of a mere adjective (no noun sense) and a noun, whose sense is a
+        kind of the noun's with the same concept, names nothing the robot tells apart -- the thing
+        is the noun with an adjective ("wooden spoon" is a WoodenSpoon and stays one)."""
+        modifier, _, head = o.noun.lemma.rpartition("_")
+        if not modifier or "_" in modifier or self.wn.synsets(modifier, "n") or not self.wn.synsets(modifier, "a"):
+            return o
+        whole, part = self.noun(o.noun.lemma), self.noun(head)
+        if whole.concept is None or whole.concept != part.concept or part.synset is None:
+            return o
+        kinds = {h.name() for s in self.wn.synsets(o.noun.lemma, "n") for h in s.closure(lambda x: x.hypernyms())}
+        if part.synset not in kinds:
+            return o
+        return replace(o, noun=Word(head, "NOUN"), adjectives=(modifier, *o.adjectives))
 
     def _concept_for_modifiers(self, noun: Word, modifiers: tuple[str, ...]) -> str | None:
         """Among the concepts of a synset, the one the modifiers ask for: a "dishwasher rack" is a
@@ -202,6 +220,9 @@ class SenseDisambiguator:
 
     # --- instructions ---------------------------------------------------------------------
 
+    def _abstract(self, synset: str | None) -> bool:
+        return synset is not None and self.wn.synset(synset).lexname() in _ABSTRACT
+
     def annotate(self, ins: Instr) -> Instr:
         objects = tuple(self.obj(o) for o in ins.objects)
         preps = tuple(self.prep(p) for p in ins.preps)
@@ -217,6 +238,8 @@ class SenseDisambiguator:
         lexname = self.wn.synset(ins.verb.candidates[0]).lexname()
         mapped = any(self._action_concept(c) for c in ins.verb.candidates[:3])
         bare = not (ins.objects or ins.preps or ins.time or ins.quantities)
+        if ins.objects and not ins.preps and all(self._abstract(o.noun.synset) for o in ins.objects):
+            return False    # "have fun cooking", "take your time": no action on no thing
         if bare:
             return lexname not in ("verb.emotion", "verb.cognition") and (mapped or lexname not in _MENTAL)
         return mapped or lexname != "verb.emotion"

@@ -3,11 +3,12 @@ parentheticals and clause boundaries -- the syntax, with no WordNet senses or on
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 from spacy.tokens import Token
 
 from app.importer import quantity as Q
-from app.importer.lexicon import Lexicon
+from app.importer.lexicon import PHYSICAL, Lexicon
 
 PAREN = re.compile(r"\(([^()]*)\)")
 CONDITION_MARKS = {"if", "when", "once", "until", "after", "before", "as", "while", "whenever", "unless",
@@ -43,7 +44,24 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
                 target = next((c for c in inner.children if c.dep_ == "pobj"), None)
                 return f"{p.lower_}_{inner.lower_}", coordinated(target) if target is not None else [], kind
         return p.lower_, [], "spatial"
-    return p.lower_, coordinated(pobj), "spatial"
+    return p.lower_, coordinated(noun_head(pobj)), lex.complex_preposition(p.lower_) or "spatial"
+
+
+def clause_initial(tok: Token) -> bool:
+    """``tok`` opens its sentence but for discourse openers ("Next, lay ...", "Then put ...")."""
+    return all(t.pos_ in ("ADV", "PUNCT", "CCONJ", "INTJ") for t in tok.sent[: tok.i - tok.sent.start])
+
+
+def elliptic_condition(p: Token) -> bool:
+    """ "When in doubt, throw it out": a prepositional phrase that is a shortened condition."""
+    return any(c.dep_ in ("advmod", "mark") and c.lower_ in CONDITION_MARKS and c.i < p.i for c in p.children)
+
+
+def noun_head(tok: Token) -> Token:
+    """ "in a nonstick frying pan" parsed as nonstick + acl "frying pan": a noun cannot head a
+    clause, so the noun right behind is the phrase's head and the first word its modifier."""
+    return next((c for c in tok.children if c.dep_ in ("acl", "appos") and c.pos_ in ("NOUN", "PROPN")
+                 and c.i == tok.i + 1 and not any(g.dep_ == "det" for g in c.children)), tok)
 
 
 def split_parentheticals(text: str) -> tuple[str, list[tuple[int, str]], list[tuple[int, int]]]:
@@ -75,7 +93,8 @@ def coordinated(tok: Token) -> list[Token]:
         for c in t.children:
             if c.dep_ == "conj" and c.pos_ not in ("VERB", "AUX", "CCONJ", "PUNCT", "SCONJ", "X", "NUM"):
                 stack.append(c)
-            elif c.dep_ == "nmod" and c.i < t.i and any(g.dep_ == "conj" for g in c.children):
+            elif c.dep_ == "nmod" and c.i < t.i and any(g.dep_ == "conj" for g in c.children) \
+                    and any(g.text == "," for g in c.subtree):   # not "a marble or granite counter"
                 stack.append(c)    # "butter, jelly, jam, cheese spread": a list the parser hung as nmod
     return sorted(out, key=lambda t: t.i)
 
@@ -98,6 +117,42 @@ def modifies_landmark(goal: Token, p: Token) -> bool:
     return goal.lower_ in GOAL_PREPS and p.lower_ in LOCATIVE_PREPS and p.i == end + 1
 
 
+def after_verb_or_object(verb: Token, tok: Token) -> bool:
+    """``tok`` follows the verb or its direct object at once: the place of a particle ("put them
+    away", "put the toaster and the kettle back")."""
+    objects = {t.i for c in verb.children if c.dep_ == "dobj" for t in c.subtree}
+    return tok.i > verb.i and all(i in objects for i in range(verb.i + 1, tok.i))
+
+
+def new_clause(verb: Token) -> bool:
+    """A verb the parser hung as ``dep`` under a statement starts a sentence of its own only behind a
+    punctuation mark or a conjunction ("it is done; serve it"), not in "this helps the bread stay"."""
+    before = verb.left_edge.i - 1
+    return before >= 0 and verb.doc[before].pos_ in ("PUNCT", "CCONJ")
+
+
+def leading_command(verb: Token) -> bool:
+    """ "Sweep the floor, then mop it": a base-form verb opening the sentence that the parser made an
+    adverbial clause of the next one, with no subordinator ("if", "when", "to") of its own."""
+    return (verb.dep_ == "advcl" and verb.tag_ == "VB" and verb.i == verb.sent.start and verb.i < verb.head.i
+            and not any(c.dep_ in ("mark", "aux", "nsubj") for c in verb.children))
+
+
+def main_after_subordinate(verb: Token) -> bool:
+    """ "Once the water boils, lower the eggs": the parser joined the main clause to the subordinate
+    one ("once", "if", "when") as a conjunct; behind the comma it is the command."""
+    head = verb.head
+    return (head.dep_ == "ROOT" and verb.i > head.i and verb.left_edge.i > 0 and verb.doc[verb.left_edge.i - 1].text == ","
+            and any(c.dep_ == "mark" and c.lower_ in CONDITION_MARKS for c in head.children))
+
+
+def comma_before(subject: Token, verb: Token) -> bool:
+    """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
+    ending in a comma right before the verb is the rest of a subordinate clause."""
+    return subject.i < verb.i and verb.doc[subject.right_edge.i + 1].text == "," and subject.right_edge.i + 2 == verb.i \
+        and any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start])
+
+
 def inside_clause(tok: Token, verb: Token) -> bool:
     """True when ``tok`` sits in a clause of its own under ``verb`` (not the verb's own phrase)."""
     t = tok
@@ -114,3 +169,20 @@ def condition_of(verb: Token) -> str | None:
             return " ".join(t.text for t in c.subtree)
     return None
 
+
+def names_no_thing(p: Token, lex: Lexicon) -> bool:
+    """The phrase's landmarks are no things ("over medium heat", "to a boil"): it cannot describe a
+    place of the landmark it hangs on, so it belongs to the action."""
+    _, landmarks, _ = prep_parts(p, lex)
+    names = [lex.lexnames(lex.noun_lemma(t.lemma_.lower(), t.lower_), top=1) for t in landmarks]
+    return bool(landmarks) and all(n and n[0] not in PHYSICAL for n in names)
+
+
+def share_objects(instructions: list) -> None:
+    """"Peel and slice the carrots": two verbs joined by a conjunction share the object."""
+    ordered = sorted(instructions, key=lambda b: b.verb.i)
+    for a, b in zip(ordered, ordered[1:]):
+        between = a.verb.doc[a.verb.i + 1:b.verb.i]
+        if not a.objects and not a.preps and b.objects and b.verb.head.i == a.verb.i and b.verb.dep_ == "conj" \
+                and all(t.pos_ in ("CCONJ", "PUNCT") for t in between):
+            a.objects = [replace(o, quantity=None) for o in b.objects]
