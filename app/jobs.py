@@ -273,8 +273,9 @@ def _pid_alive(pid: int) -> bool:
 def recover_orphans(settings: Settings) -> list[str]:
     """Re-enqueue jobs whose worker is gone: lease expired, or a dead pid on this host.
 
-    Also re-enqueues queued jobs older than one lease whose queue message may have been lost
-    (a crash between commit and enqueue); a duplicate message is harmless, the claim is atomic.
+    Also re-enqueues queued jobs older than one lease whose queue message was lost (a crash
+    between commit and enqueue): only those with no message waiting in the queue, so a backlog
+    is not doubled every round. A duplicate is still harmless, the claim is atomic.
     """
     now = utcnow()
     host = socket.gethostname()
@@ -292,11 +293,21 @@ def recover_orphans(settings: Settings) -> list[str]:
                 orphans.append(job.id)
         queued = session.scalars(select(Job.id).where(Job.state == JobState.queued,
                                                       Job.updated_at < stale_queued)).all()
-    for job_id in orphans + [j for j in queued if j not in orphans]:
+    waiting = _waiting_job_ids() if queued else set()
+    for job_id in orphans + [j for j in queued if j not in orphans and j not in waiting]:
         _enqueue(job_id)
     if orphans:
         log.warning("re-enqueued %d job(s) left by dead workers: %s", len(orphans), ", ".join(orphans))
     return orphans
+
+
+def _waiting_job_ids() -> set[str]:
+    """Job ids whose message sits in the queue now; empty when the backend cannot list them."""
+    try:
+        return {str(task.args[0]) for task in get_huey().pending() if task.args}
+    except Exception:  # an unreadable message or an unlisting backend: re-enqueue, duplicates are safe
+        log.warning("could not list the queue; re-enqueuing every stale queued job", exc_info=True)
+        return set()
 
 
 def run_consumer(settings: Settings, workers: int | None = None) -> None:

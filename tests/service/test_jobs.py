@@ -238,3 +238,28 @@ def test_worker_killed_mid_job_loses_nothing(backend, tmp_path, monkeypatch, req
 def _job(url, job_id) -> Job:
     with session_scope(url) as s:
         return s.get(Job, job_id)
+
+
+def test_janitor_re_enqueues_a_lost_message_once_and_leaves_a_waiting_one(service_env, monkeypatch, tmp_path):
+    """A queued job whose message was lost gets one new message; one still in the queue gets none."""
+    import app.pipeline  # noqa: F401  (registers the plan job)
+    from app.config import get_settings
+    from app.jobs import get_huey, recover_orphans, reset_queue
+    monkeypatch.setenv("COGITO_QUEUE_BACKEND", "sqlite")
+    monkeypatch.setenv("COGITO_QUEUE_PATH", str(tmp_path / "queue.db"))
+    get_settings.cache_clear()
+    reset_queue()
+    settings = get_settings()
+    old = utcnow() - timedelta(seconds=settings.job_lease_seconds + 5)
+    with session_scope(settings.database_url) as s:
+        lost = Job(kind="plan", request={"text": STEPS}, state=JobState.queued, updated_at=old)
+        waiting = Job(kind="plan", request={"text": STEPS}, state=JobState.queued, updated_at=old)
+        s.add_all([lost, waiting])
+        s.flush()
+        lost_id, waiting_id = lost.id, waiting.id
+    huey = get_huey()
+    huey.cogito_execute(waiting_id)
+    for _ in range(3):  # three janitor rounds
+        recover_orphans(settings)
+    messages = [str(t.args[0]) for t in huey.pending()]
+    assert messages.count(lost_id) == 1 and messages.count(waiting_id) == 1
