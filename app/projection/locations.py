@@ -65,7 +65,7 @@ def _furniture_rule(d: Designator, belief: BeliefState) -> Iterator[str]:
                 return
         if name in belief.furniture:
             yield name
-            return
+        return  # a named thing is that thing or nothing, never another of its type
     if not isinstance(wanted, str):
         return
     dining = belief.spec.dining_table

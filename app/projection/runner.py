@@ -7,18 +7,20 @@ The seed perturbs only what the robot does not know: where the chairs stand (wit
 """
 from __future__ import annotations
 
+import json
 import math
 import multiprocessing
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
+from typing import Iterator
 
 from app.planlib.plan import Node
 from app.planlib.serialize import from_json, to_json
 from app.planlib.tree import Plan
 from app.projection.errors import PlanInputError, ProjectionError, WorkerError
 from app.projection.interpreter import Interpreter
-from app.projection.layout import load_layout
+from app.projection.layout import Layout, load_layout
 from app.projection.locations import projection_registry
 from app.projection.robot import load_robot
 from app.projection.sim import Sim
@@ -60,6 +62,32 @@ def _as_plan(plan: Plan | Node) -> Plan:
     raise PlanInputError(f"project() needs a planlib Plan or plan node, got {type(plan).__name__}")
 
 
+def _named(value: object) -> Iterator[str]:
+    """Every literal ``(name X)`` of an object designator anywhere in a serialized plan."""
+    if isinstance(value, dict):
+        if value.get("$") == "ObjectDesig":
+            for key, v in value.get("props", ()):
+                if key == "name" and isinstance(v, str):
+                    yield v
+        for v in value.values():
+            yield from _named(v)
+    elif isinstance(value, list):
+        for v in value:
+            yield from _named(v)
+
+
+def _check_names(plan: Plan, layout: Layout) -> None:
+    """A plan that names a seat or thing the scene lacks is bad input, not a plan failure:
+    "Seat5" at a four-seat table cannot be fixed by transforming the plan."""
+    spec = layout.spec
+    known = {s.name for s in spec.seats} | {f.id for f in spec.furniture} | set(layout.objects)
+    missing = sorted(set(_named(json.loads(to_json(plan)))) - known)
+    if missing:
+        seats = ", ".join(s.name for s in spec.seats_of()) or "none"
+        raise PlanInputError(f"the plan names {', '.join(missing)}, which scene {spec.name!r} does not have "
+                             f"(its seats: {seats})")
+
+
 def _jitter_chairs(sim: Sim, seed: int) -> None:
     if not seed:
         return
@@ -78,6 +106,7 @@ def project(plan: Plan | Node, scene: str = "kitchen", seed: int = 0,
     t_wall = time.perf_counter()
     plan = _as_plan(plan)
     layout = load_layout(scene)
+    _check_names(plan, layout)
     robot = load_robot()
     sim = Sim(layout, robot, projection_registry(robot), seed)
     try:

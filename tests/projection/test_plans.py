@@ -76,3 +76,28 @@ def test_howto_plan_projects_on_both_tables(howto_runs, scene):
     # every placement trip bumped the Seat0 chair that the semantic map does not contain
     chair0 = next(s.chair for s in load_layout(scene).spec.seats_of() if s.name == "Seat0")
     assert len(run.trace.occurs(f"Collision(robot, {chair0})")) >= 3
+
+
+def test_a_fifth_person_at_a_four_seat_table_is_refused_before_running():
+    """Seat4 does not exist in the kitchen: a clear input error naming it and the seats there are."""
+    from app.projection.errors import PlanInputError
+    from app.projection.runner import project
+    from app.planlib.table_setting import default_table_setting_plan
+
+    plan = default_table_setting_plan(SEATS + [("Emil", "Seat4")])
+    with pytest.raises(PlanInputError, match=r"Seat4.*kitchen.*Seat0, Seat1, Seat2, Seat3"):
+        project(plan, "kitchen")
+
+
+def test_a_named_chair_never_stands_in_for_another():
+    """The designator "the chair named X" resolves to that chair or to nothing."""
+    from app.planlib.table_setting import seat_designator
+    from app.projection.belief import BeliefState
+    from app.projection.locations import projection_registry
+
+    layout = load_layout("kitchen")
+    belief = BeliefState(layout)
+    reg = projection_registry(load_robot())
+    assert [s.value for s in reg.resolve(seat_designator("Seat4"), belief)] == []
+    chair = next(s.chair for s in layout.spec.seats_of() if s.name == "Seat2")
+    assert [s.value for s in reg.resolve(seat_designator("Seat2"), belief)][:1] == [chair]
