@@ -108,8 +108,9 @@ class ImportReport:
     def rate(self, n: int) -> float:
         return n / self.instructions if self.instructions else 0.0
 
-    def to_json(self) -> dict:
-        return {
+    def to_json(self, errors: bool = False) -> dict:
+        """The report as one object; ``errors`` adds every failed gold instruction and false positive."""
+        out = {
             "instructions": self.instructions,
             "correct_core": self.correct_core, "correct_core_rate": round(self.rate(self.correct_core), 4),
             "correct_full": self.correct_full, "correct_full_rate": round(self.rate(self.correct_full), 4),
@@ -121,6 +122,9 @@ class ImportReport:
             "per_howto": [asdict(h) for h in self.per_howto],
             "paper_2010": PAPER_2010,
         }
+        if errors:
+            out["errors"] = list(self.errors)
+        return out
 
 
 def read_gold(path: str | Path) -> list[dict]:
@@ -182,10 +186,10 @@ def score(gold_records: Iterable[Mapping], predicted: Mapping[tuple[str, int], l
             hits, n = _sense_hits(g, preds[partner] if partner is not None else None)
             totals["sense_correct"] += hits
             totals["sense_total"] += n
+            where = {"howto": r["howto"], "step": r["step"], "text": r["text"], "gold": g}
             if match is None:
                 failures["not_recognized"] += 1
-                errors.append({"howto": r["howto"], "step": r["step"], "text": r["text"], "gold": g,
-                               "predicted": preds})
+                errors.append({**where, "cause": "not_recognized", "predicted": preds})
                 continue
             unmatched.remove(match)
             p = preds[match]
@@ -195,18 +199,21 @@ def score(gold_records: Iterable[Mapping], predicted: Mapping[tuple[str, int], l
                 o.get("concept") for q in p["preps"] for o in q["objects"])
             if p.get("action") == g.get("action") and mapped:
                 h["kb_correct"] += 1
-            elif not all(w.get("synset") for w in [p["verb"], *p["objects"], *(o for q in p["preps"] for o in q["objects"])]):
-                failures["missing_wordnet_entry"] += 1
+                continue
+            if not all(w.get("synset") for w in [p["verb"], *p["objects"], *(o for q in p["preps"] for o in q["objects"])]):
+                cause = "missing_wordnet_entry"
             elif not mapped or p.get("action") is None:
-                failures["missing_concept_mapping"] += 1
+                cause = "missing_concept_mapping"
             elif p["verb"].get("synset") != g["verb"].get("synset"):
-                failures["disambiguation_error"] += 1
+                cause = "disambiguation_error"
             else:
-                failures["misc_import_error"] += 1
+                cause = "misc_import_error"
+            failures[cause] += 1
+            errors.append({**where, "cause": cause, "predicted": [p]})
         h["false_positive"] += len(unmatched)
         if unmatched:
-            errors.append({"howto": r["howto"], "step": r["step"], "text": r["text"], "gold": gold,
-                           "false_positive": [preds[k] for k in unmatched]})
+            errors.extend({"howto": r["howto"], "step": r["step"], "text": r["text"], "gold": None,
+                           "cause": "false_positive", "predicted": [preds[k]]} for k in unmatched)
     for h in per.values():
         totals.update(h)
     return ImportReport(

@@ -104,3 +104,27 @@ def print_report(report: ImportReport) -> None:
     console = Console()
     for table in (t2, t3, f15):
         console.print(table)
+
+
+def _brief(i: dict | None) -> str:
+    """``put[put.v.01] (cup) on(table) -> PuttingSomethingSomewhere`` for one instruction dict."""
+    if not i:
+        return "-"
+    objs = ", ".join(o["lemma"] for o in i["objects"])
+    preps = "".join(f' {p["prep"]}({", ".join(o["lemma"] for o in p["objects"])})' for p in i["preps"])
+    unmapped = [o["lemma"] for o in i["objects"] + [o for p in i["preps"] for o in p["objects"]]
+                if "concept" in o and not o["concept"]]
+    tail = f" unmapped: {', '.join(unmapped)}" if unmapped else ""
+    return f'{"not " if i.get("negated") else ""}{i["verb"]["lemma"]}[{i["verb"].get("synset")}] ({objs}){preps} -> {i.get("action")}{tail}'
+
+
+def error_lines(report: ImportReport) -> list[str]:
+    """One block per failure, for ``cogito eval import --errors``: where, why, gold vs predicted."""
+    lines = []
+    for e in report.errors:
+        lines.append(f'{e["howto"]}:{e["step"]} {e["cause"]}: {e["text"]}')
+        if e["gold"] is not None:
+            lines.append(f"    gold {_brief(e['gold'])}")
+        for p in e["predicted"] or [None]:
+            lines.append(f"    pred {_brief(p)}")
+    return lines

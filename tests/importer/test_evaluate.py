@@ -58,6 +58,24 @@ def test_core_full_false_positives_and_kb_level():
     assert {"instructions", "correct_core", "correct_full", "false_negative", "false_positive",
             "sense_accuracy", "kb_correct", "per_howto"} <= set(js)
     assert js["per_howto"][0]["false_positive"] == 2
+    assert "errors" not in js
+
+
+def test_errors_list_every_failure_with_its_cause():
+    """``--errors``: each failed gold instruction and each false positive, with the paper's cause."""
+    from app.importer.render import error_lines
+
+    predicted = {
+        ("h", 1): [_ins("put", ["cup"], [("on", "table")], action="TakingSomething")],
+        ("h", 2): [_ins("add", ["milk"], action="AddingSth", synset="add.v.01")],
+        ("h", 3): [_ins("taste", action="Tasting", synset="taste.v.01")],
+    }
+    report = score(GOLD, predicted)
+    causes = [(e["step"], e["cause"]) for e in report.to_json(errors=True)["errors"]]
+    assert causes == [(1, "misc_import_error"), (2, "not_recognized"), (3, "false_positive")]
+    text = "\n".join(error_lines(report))
+    assert "h:2 not_recognized" in text and "gold stir[stir.v.01] () -> Stirring" in text
+    assert "h:3 false_positive" in text and "pred taste[taste.v.01] () -> Tasting" in text
 
 
 def test_unmapped_landmark_fails_kb_level():
