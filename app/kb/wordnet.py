@@ -6,6 +6,10 @@ ends (the CRLF copy is shifted by one byte per preceding line), so the files are
 a cache folder. The folder is built in a temporary sibling and renamed into place, so a crash never
 leaves a half-written cache, and it is checked (every ``data.*`` line starts at its own offset)
 before it is used for the first time.
+
+Opening NLTK's reader builds an index of all lemmas (1.5-3.5 s); :mod:`app.kb.wordnet_index` keeps
+it in the same folder, keyed by the files it was built from. NLTK itself is imported through
+:mod:`app.kb.nltk_import` (without its optional SciPy stack: 2-4 s of start-up).
 """
 from __future__ import annotations
 
@@ -18,9 +22,10 @@ import tempfile
 import warnings
 from pathlib import Path
 
-from nltk.corpus.reader.wordnet import WordNetCorpusReader
-
+from app.kb import wordnet_index
 from app.kb.errors import WordNetDataError
+from app.kb.nltk_import import WordNetCorpusReader
+from app.kb.wordnet_index import ReaderIndex, gc_paused
 
 FOLDER_NAME = "wordnet-3.0"
 _MARKER = ".cogito-normalized.json"
@@ -36,8 +41,30 @@ class _WordNet30Reader(WordNetCorpusReader):
     versions onto 3.0; our data *is* 3.0, so the mapping is the identity (``None``).
     """
 
+    def __init__(self, root: str, index: ReaderIndex | None = None) -> None:
+        self._cached_index = index  # read by the three loaders NLTK's __init__ calls
+        super().__init__(root, None)
+        self._cached_index = None
+        self.index_from_cache = index is not None
+
     def map_wn(self, version: str = "wordnet") -> None:  # noqa: ARG002 - signature of NLTK
         return None
+
+    def _scan_satellites(self) -> None:
+        if self._cached_index is None:
+            return super()._scan_satellites()
+        self.satellite_offsets = self._cached_index.satellites
+
+    def _load_lemma_pos_offset_map(self) -> None:
+        if self._cached_index is None:
+            return super()._load_lemma_pos_offset_map()
+        self._lemma_pos_offset_map.update(self._cached_index.lemmas)  # keeps NLTK's defaultdict
+
+    def _load_exception_map(self) -> None:
+        if self._cached_index is None:
+            return super()._load_exception_map()
+        self._exception_map.update(self._cached_index.exceptions)
+        self._exception_map[self.ADJ_SAT] = self._exception_map[self.ADJ]  # as NLTK does
 
 
 def source_dir() -> Path:
@@ -131,13 +158,26 @@ def _authorize(folder: Path) -> None:
         nltk.data.path.append(str(folder))
 
 
-@functools.lru_cache(maxsize=4)
-def _open(folder: Path) -> WordNetCorpusReader:
+def open_reader(folder: Path, use_cache: bool = True) -> WordNetCorpusReader:
+    """A new reader of a normalized folder; its index comes from the cache file when that is
+    current and intact, else it is built from the files (and saved, when ``use_cache``)."""
     _authorize(folder)
-    with warnings.catch_warnings():
+    key = wordnet_index.cache_key(folder) if use_cache else None
+    index = wordnet_index.load(folder, key) if use_cache else None
+    with warnings.catch_warnings(), gc_paused():
         # "The multilingual functions are not available": intended, we load no OMW data.
         warnings.simplefilter("ignore", UserWarning)
-        return _WordNet30Reader(str(folder), None)
+        reader = _WordNet30Reader(str(folder), index)
+    if use_cache and index is None:
+        built = wordnet_index.index_of(reader)
+        if built is not None:
+            wordnet_index.save(folder, built, key)
+    return reader
+
+
+@functools.lru_cache(maxsize=4)
+def _open(folder: Path) -> WordNetCorpusReader:
+    return open_reader(folder)
 
 
 def get_wordnet(cache_dir: Path | None = None) -> WordNetCorpusReader:
