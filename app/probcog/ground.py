@@ -44,6 +44,7 @@ class GroundNetwork:
     order: list[int] = field(default_factory=list)  # topological
     constraint_nodes: list[int] = field(default_factory=list)
     _anc_evidence: set[int] | None = None
+    _rank: dict[int, int] | None = None  # position in ``order``
 
     def add(self, node: Node) -> int:
         self.index[node.name] = len(self.nodes)
@@ -99,14 +100,16 @@ def ground(model: Model, evidence: Database, extra_atoms=()) -> GroundNetwork:
         if not pred.logical:
             ev[atom_name(a.predicate, a.args)] = a.value
     logical = {a.key: a.value for a in evidence.atoms if model.predicate(a.predicate).logical}
+    atoms = []
     for pred in model.predicates:
         if pred.logical:
             continue
+        values = model.values(pred.name)
         for args in product(*(net.constants[t] for t in pred.arg_types)):
-            net.add(Node(atom_name(pred.name, args), model.values(pred.name), (), np.empty(0)))
-    tables: dict[int, np.ndarray] = {}
-    for i, node in enumerate(list(net.nodes)):
-        _attach(net, model, i, logical, tables)
+            atoms.append((net.add(Node(atom_name(pred.name, args), values, (), np.empty(0))), pred.name, args))
+    shared = _Shared(net, model, logical)
+    for i, pred, args in atoms:
+        _attach(net, model, i, pred, args, shared)
     for name, value in ev.items():
         i = net.index[name]
         net.evidence[i] = net.nodes[i].values.index(value)
@@ -129,10 +132,37 @@ def _known_logical(model: Model, logical: dict):
     return known
 
 
-def _attach(net: GroundNetwork, model: Model, i: int, logical: dict, tables: dict) -> None:
+class _Shared:
+    """What every node of one grounding reuses: tables sliced for parameter constants, the
+    deterministic OR/AND tables, per-fragment plans (where each parent's arguments come from), the
+    precondition variable types and the logical-atom lookup."""
+
+    def __init__(self, net: GroundNetwork, model: Model, logical: dict):
+        self.tables: dict[tuple, np.ndarray] = {}
+        self.truth: dict[tuple[str, int], np.ndarray] = {}
+        self.plans: dict[int, tuple] = {}
+        self.known = _known_logical(model, logical)
+        self.net, self.model = net, model
+
+    def plan(self, frag: Fragment):
+        """(parameter positions in the child's arguments, parent atoms as (predicate, positions),
+        the precondition's domain function or None)."""
+        hit = self.plans.get(id(frag))
+        if hit is None:
+            pos = {v: k for k, v in enumerate(frag.child.args)}
+            params = tuple(pos[p] for p in frag.parents if isinstance(p, str))
+            atoms = tuple((p.predicate, tuple(pos[v] for v in p.args)) for p in frag.parents if isinstance(p, Atom))
+            domain = None
+            if frag.precondition is not None:
+                types = precondition_types(self.model, frag)
+                domain = lambda v: self.net.constants[types[v]]  # noqa: E731
+            hit = self.plans[id(frag)] = (params, atoms, domain)
+        return hit
+
+
+def _attach(net: GroundNetwork, model: Model, i: int, pred: str, args: tuple[str, ...],
+            shared: _Shared) -> None:
     node = net.nodes[i]
-    pred, args_text = node.name.split("(", 1)
-    args = tuple(args_text[:-1].split(",")) if args_text[:-1] else ()
     agg = model.aggregator_for(pred)
     if agg is not None:
         binding = dict(zip(agg.child.args, args))
@@ -141,54 +171,57 @@ def _attach(net: GroundNetwork, model: Model, i: int, logical: dict, tables: dic
         for consts in product(*(net.constants[types[v]] for v in agg.over)):
             b = dict(binding, **dict(zip(agg.over, consts)))
             parents.append(net.index[atom_name(agg.parent.predicate, [b[v] for v in agg.parent.args])])
-        _set_aggregate(net, i, parents, agg.function)
+        _set_aggregate(net, i, parents, agg.function, shared.truth)
         return
-    binding_frags = []
+    applies = []
     for frag in model.fragments_for(pred):
-        binding = dict(zip(frag.child.args, args))
-        if frag.precondition is not None:
-            types = precondition_types(model, frag)
-            holds = simplify(frag.precondition, binding, lambda v: net.constants[types[v]],
-                             _known_logical(model, logical))
+        domain = shared.plan(frag)[2]
+        if domain is not None:
+            holds = simplify(frag.precondition, dict(zip(frag.child.args, args)), domain, shared.known)
             if holds is not True:
                 if holds is not False:
                     raise ModelError(f"precondition of {frag.child} mentions a random atom")
                 continue
-        binding_frags.append((frag, binding))
-    if len(binding_frags) != 1:
-        raise ModelError(f"{node.name}: {len(binding_frags)} fragments apply (exactly one must)")
-    frag, binding = binding_frags[0]
+        applies.append(frag)
+    if len(applies) != 1:
+        raise ModelError(f"{node.name}: {len(applies)} fragments apply (exactly one must)")
+    frag = applies[0]
     if frag.table is None:
         raise ModelError(f"fragment {frag.child} has no parameters: learn the model first")
-    table = tables.get(id(frag))
+    param_pos, atom_plan, _ = shared.plan(frag)
+    key = (id(frag), tuple(args[k] for k in param_pos))
+    table = shared.tables.get(key)  # nodes whose parameters take the same constants share it
     if table is None:
-        cards = [len(model.parent_values(frag, p)) for p in frag.parents]
-        table = tables[id(frag)] = np.asarray(frag.table, dtype=float).reshape(cards + [len(node.values)])
-    parents = []
-    for axis, par in reversed(list(enumerate(frag.parents))):
-        if isinstance(par, str):
-            table = np.take(table, model.parent_values(frag, par).index(binding[par]), axis=axis)
-    for par in frag.parents:
-        if isinstance(par, Atom):
-            parents.append(net.index[atom_name(par.predicate, [binding[v] for v in par.args])])
-    node.parents, node.cpt = tuple(parents), table
+        table = model.table_array(frag)
+        binding = dict(zip(frag.child.args, args))
+        for axis, par in reversed(list(enumerate(frag.parents))):
+            if isinstance(par, str):
+                table = np.take(table, model.parent_values(frag, par).index(binding[par]), axis=axis)
+        table.setflags(write=False)
+        shared.tables[key] = table
+    index = net.index
+    node.parents = tuple(index[f"{p}({','.join([args[k] for k in pos])})"] for p, pos in atom_plan)
+    node.cpt = table
 
 
 def _deterministic(truth: np.ndarray) -> np.ndarray:
     return np.stack([truth, ~truth], axis=-1).astype(float)
 
 
-def _set_aggregate(net: GroundNetwork, i: int, parents: list[int], function: str) -> None:
-    reduce = np.logical_or if function == "OR" else np.logical_and
+def _set_aggregate(net: GroundNetwork, i: int, parents: list[int], function: str, truth: dict) -> None:
     node = net.nodes[i]
     while len(parents) > _MAX_FANIN:  # chain: aux = f(first chunk); then f(aux, next chunk) ...
         chunk, parents = parents[:_MAX_FANIN], parents[_MAX_FANIN:]
         aux = net.add(Node(f"{node.name}#{function}{len(net.nodes)}", BOOL_VALUES, (), np.empty(0), "aggregate"))
-        _set_aggregate(net, aux, chunk, function)
+        _set_aggregate(net, aux, chunk, function, truth)
         parents = [aux] + parents
-    grids = np.indices([2] * len(parents)) == 0  # value index 0 is True
-    truth = reduce.reduce(grids, axis=0) if parents else np.array(function == "AND")
-    node.parents, node.cpt, node.kind = tuple(parents), _deterministic(truth), "aggregate"
+    key = (function, len(parents))
+    if key not in truth:  # the same deterministic table for every node with this function and fan-in
+        reduce = np.logical_or if function == "OR" else np.logical_and
+        grids = np.indices([2] * len(parents)) == 0  # value index 0 is True
+        truth[key] = _deterministic(reduce.reduce(grids, axis=0) if parents else np.array(function == "AND"))
+        truth[key].setflags(write=False)
+    node.parents, node.cpt, node.kind = tuple(parents), truth[key], "aggregate"
 
 
 def _add_constraints(net: GroundNetwork, model: Model, logical: dict) -> None:
@@ -289,8 +322,9 @@ def components(net: GroundNetwork, keep: set[int]) -> list[Component]:
             if ra != rb:
                 parent[ra] = rb
     groups: dict[int, Component] = {}
-    rank = {n: k for k, n in enumerate(net.order)}
-    for i in sorted(parent, key=rank.__getitem__):
+    if net._rank is None:
+        net._rank = {n: k for k, n in enumerate(net.order)}
+    for i in sorted(parent, key=net._rank.__getitem__):
         groups.setdefault(find(i), Component([], [])).variables.append(i)
     for i in keep:
         scope = [j for j in (i,) + net.nodes[i].parents if j in parent]
@@ -301,5 +335,26 @@ def components(net: GroundNetwork, keep: set[int]) -> list[Component]:
     return list(groups.values())
 
 
-__all__ = ["GroundNetwork", "Node", "Component", "ground", "relevant", "components", "atom_name",
-           "collect_constants"]
+def component_of(net: GroundNetwork, keep: set[int], start: int) -> Component:
+    """The component of :func:`components` that holds the unobserved node ``start``, found by a walk
+    from it without building the others (``keep`` must be closed under ancestors, as
+    :func:`relevant`'s sets are); variables and factors come in the order ``components`` gives."""
+    seen, stack, factors = {start}, [start], set()
+    while stack:
+        v = stack.pop()
+        for f in (v, *net.children[v]):
+            if f in keep and f not in factors:
+                factors.add(f)
+                for j in (f, *net.nodes[f].parents):
+                    if j not in seen and j not in net.evidence:
+                        seen.add(j)
+                        stack.append(j)
+    if net._rank is None:
+        net._rank = {n: k for k, n in enumerate(net.order)}
+    comp = Component(sorted(seen, key=net._rank.__getitem__), [f for f in keep if f in factors])
+    comp.has_constraints = any(net.nodes[f].kind == "constraint" for f in comp.factors)
+    return comp
+
+
+__all__ = ["GroundNetwork", "Node", "Component", "ground", "relevant", "components", "component_of",
+           "atom_name", "collect_constants"]

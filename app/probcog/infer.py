@@ -1,14 +1,18 @@
-"""Exact inference on a ground BLN with pgmpy's VariableElimination, one query atom at a time.
+"""Exact inference on a ground BLN with pgmpy's VariableElimination.
 
 For each query atom only its *relevant* network counts (ancestors of the query and the evidence);
 that network, reduced by the evidence, falls into connected components and only the query's component
-is eliminated. Components are cached (factors, pgmpy model, min-fill order), so the twelve seating atoms
-of the meals query share one elimination set-up. MAP (for ``:argmax``) is max-product elimination with
-traceback over the component. A partition function of zero means the evidence is impossible: that is
-reported as :class:`UnsatisfiableEvidenceError`, never as NaN.
+is eliminated, by pgmpy's default (greedy tensor-contraction) elimination. Components are cached
+(factors, pgmpy Markov network), and the atoms that share a component are answered by one pgmpy query
+(``joint=False``): the twelve seating atoms of the meals query cost one contraction, not twelve.
+Utensil atoms keep one component each: merging them by person would give 166-variable components of
+width 2^14 instead of 30 variables of width 2^5. MAP (for ``:argmax``) is max-product elimination
+with traceback along a min-degree/min-fill order. A partition function of zero means the evidence is
+impossible: that is reported as :class:`UnsatisfiableEvidenceError`, never as NaN.
 """
 from __future__ import annotations
 
+import heapq
 import math
 import warnings
 from functools import lru_cache
@@ -16,9 +20,10 @@ from functools import lru_cache
 import numpy as np
 
 from app.probcog.errors import InferenceError, UnsatisfiableEvidenceError
-from app.probcog.ground import Component, GroundNetwork, components, relevant
+from app.probcog.ground import Component, GroundNetwork, component_of, components, relevant
 
 MAX_WIDTH_BITS = 22  # largest intermediate factor exact inference accepts: 2**22 entries
+JOINT_BITS = 16  # one pgmpy query answers atoms of a component while their joint has <= 2**16 entries
 
 
 def reduced_factor(net: GroundNetwork, i: int, keep: set[int]):
@@ -29,32 +34,50 @@ def reduced_factor(net: GroundNetwork, i: int, keep: set[int]):
     return [j for j in scope if j not in net.evidence], node.cpt[idx]
 
 
-def elimination_order(scopes: list[list[int]], variables: list[int], cards: dict[int, int]):
-    """Greedy min-degree order (ties broken by min-fill) and its width in bits (log2 of the largest factor it creates)."""
+def elimination_order(scopes: list[list[int]], variables: list[int], cards: dict[int, int],
+                      fill_ties: bool = True):
+    """Greedy min-degree order (ties broken by min-fill unless ``fill_ties`` is off, then by id) and
+    its width in bits (log2 of the largest factor it creates). Nodes of degree 0 or 1 add no fill,
+    so their ties skip the count."""
     adj = {v: set() for v in variables}
     for s in scopes:
         for a in s:
-            adj[a].update(x for x in s if x != a)
+            adj[a].update(s)
+    for v, nb in adj.items():
+        nb.discard(v)
+    bits = {v: math.log2(cards[v]) for v in variables}
     order, width = [], 0.0
-    remaining = set(variables)
-    while remaining:
-        degree = min(len(adj[x]) for x in remaining)
-        candidates = [x for x in remaining if len(adj[x]) == degree]
-        v = min(candidates, key=lambda x: (_fill(adj, x), x)) if len(candidates) < 64 else min(candidates)
-        nb = adj[v]
-        width = max(width, sum(math.log2(cards[x]) for x in nb | {v}))
+    heap = [(len(nb), v) for v, nb in adj.items()]  # (degree, id); stale entries are skipped
+    heapq.heapify(heap)
+    while adj:
+        degree, v = heapq.heappop(heap)
+        if v not in adj or len(adj[v]) != degree:
+            continue
+        if fill_ties and degree > 1:
+            candidates = [v]
+            while heap and heap[0][0] == degree:
+                x = heapq.heappop(heap)[1]
+                if x in adj and len(adj[x]) == degree and x not in candidates:
+                    candidates.append(x)
+            if len(candidates) < 64:
+                v = min(candidates, key=lambda x: (_fill(adj, x), x))
+            for x in candidates:
+                if x != v:
+                    heapq.heappush(heap, (degree, x))
+        nb = adj.pop(v)
+        width = max(width, bits[v] + sum(bits[x] for x in nb))
         for a in nb:
-            adj[a].update(b for b in nb if b != a)
+            adj[a].update(nb)
+            adj[a].discard(a)
             adj[a].discard(v)
-        remaining.discard(v)
-        del adj[v]
+            heapq.heappush(heap, (len(adj[a]), a))
         order.append(v)
     return order, width
 
 
 def _fill(adj: dict[int, set[int]], v: int) -> int:
     nb = list(adj[v])
-    return sum(1 for k, a in enumerate(nb) for b in nb[k + 1:] if b not in adj[a])
+    return sum(len(nb) - 1 - len(adj[a] & adj[v]) for a in nb) // 2
 
 
 def _absorb_unary(factors: list[tuple[list[int], np.ndarray]]):
@@ -94,13 +117,16 @@ class _Prepared:
     def __init__(self, net: GroundNetwork, comp: Component):
         DiscreteFactor, VariableElimination, DiscreteMarkovNetwork = _pgmpy()
         self.variables = comp.variables
-        cards = {v: len(net.nodes[v].values) for v in comp.variables}
+        self.cards = cards = {v: len(net.nodes[v].values) for v in comp.variables}
         keep = set(comp.variables)
         reduced = _absorb_unary([reduced_factor(net, f, keep) for f in comp.factors])
-        scopes = [scope for scope, _ in reduced]
+        self.scopes = scopes = [scope for scope, _ in reduced]
         self.factors = [DiscreteFactor([str(v) for v in scope], list(table.shape),
                                        np.ascontiguousarray(table).ravel()) for scope, table in reduced]
-        self.order, self.width = elimination_order(scopes, comp.variables, cards)
+        # the width guards pgmpy's contraction, which picks its own order: plain min-degree is enough
+        # to bound it; max-product follows our order, so MAP computes the min-fill one (``order``)
+        self.width = elimination_order(scopes, comp.variables, cards, fill_ties=False)[1]
+        self._order: tuple[list[int], float] | None = None
         self.ve = None
         if self.width <= MAX_WIDTH_BITS:
             mn = DiscreteMarkovNetwork()
@@ -110,34 +136,83 @@ class _Prepared:
             mn.add_factors(*self.factors)
             self.ve = VariableElimination(mn)
 
-    def marginal(self, v: int) -> np.ndarray:
+    @property
+    def order(self) -> list[int]:
+        """Min-degree elimination order with min-fill ties (MAP eliminates along it)."""
+        if self._order is None:
+            self._order = elimination_order(self.scopes, self.variables, self.cards)
+        return self._order[0]
+
+    def _require_narrow(self) -> None:
         if self.ve is None:
             raise InferenceError(f"exact inference needs a factor of 2^{self.width:.0f} entries "
                                  f"(limit 2^{MAX_WIDTH_BITS}): use sampling")
+
+    def marginal(self, v: int) -> np.ndarray:
+        return self.marginals([v])[v]
+
+    def marginals(self, ids: list[int]) -> dict[int, np.ndarray]:
+        """Normalized marginals of some of the component's variables. They come from pgmpy queries
+        over several variables at once (``joint=False``) as long as the joint of those variables stays
+        small (2^JOINT_BITS entries) and keeping them to the end leaves the order narrow."""
+        self._require_narrow()
+        out: dict[int, np.ndarray] = {}
+        for chunk in self._chunks(list(dict.fromkeys(ids))):
+            out.update(zip(chunk, self._query(chunk)))
+        return out
+
+    def _chunks(self, ids: list[int]):
+        chunk, chunk_bits = [], 0.0
+        for v in ids:
+            b = math.log2(self.cards[v])
+            if chunk and chunk_bits + b > JOINT_BITS:
+                yield from self._narrow(chunk)
+                chunk, chunk_bits = [], 0.0
+            chunk.append(v)
+            chunk_bits += b
+        if chunk:
+            yield from self._narrow(chunk)
+
+    def _narrow(self, chunk: list[int]):
+        """The chunk itself if an order that keeps its variables to the end stays within the limit
+        (their joint is the last factor), else its variables one at a time."""
+        if len(chunk) > 1 and elimination_order(self.scopes + [chunk], self.variables, self.cards,
+                                                fill_ties=False)[1] > MAX_WIDTH_BITS:
+            yield from ([v] for v in chunk)
+        else:
+            yield chunk
+
+    def _query(self, chunk: list[int]) -> list[np.ndarray]:
         if len(self.variables) == 1:
             from pgmpy.factors import factor_product
             phi = factor_product(*self.factors) if len(self.factors) > 1 else self.factors[0]
-            values = np.asarray(phi.values, dtype=float)
+            tables = [np.asarray(phi.values, dtype=float)]
         else:
-            order = [str(x) for x in self.order if x != v]
+            names = [str(v) for v in chunk]
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", RuntimeWarning)
-                phi = self.ve.query([str(v)], elimination_order=order, joint=True, show_progress=False)
-            values = np.asarray(phi.values, dtype=float)
-        total = values.sum()
-        if not np.isfinite(total) or total <= 0:
-            raise UnsatisfiableEvidenceError("the evidence has probability zero under the model and "
-                                             "its hard constraints")
-        return values / total
+                # pgmpy's default ("greedy") elimination: one tensor contraction of the component's factors
+                res = self.ve.query(names, joint=len(names) == 1, show_progress=False)
+            phis = [res] if len(names) == 1 else [res[n] for n in names]
+            tables = [np.asarray(phi.values, dtype=float) for phi in phis]
+        out = []
+        for values in tables:
+            total = values.sum()
+            if not np.isfinite(total) or total <= 0:
+                raise UnsatisfiableEvidenceError("the evidence has probability zero under the model and "
+                                                 "its hard constraints")
+            out.append(values / total)
+        return out
 
     def mpe(self) -> dict[int, int]:
         """Most probable joint assignment of the component's variables (max-product + traceback)."""
         from pgmpy.factors import factor_product
-        if self.width > MAX_WIDTH_BITS:
-            raise InferenceError(f"MAP needs a factor of 2^{self.width:.0f} entries: too wide")
+        order = self.order
+        if self._order[1] > MAX_WIDTH_BITS:
+            raise InferenceError(f"MAP needs a factor of 2^{self._order[1]:.0f} entries: too wide")
         working = list(self.factors)
         trace = []
-        for v in self.order:
+        for v in order:
             name = str(v)
             involved = [f for f in working if name in f.variables]
             working = [f for f in working if name not in f.variables]
@@ -164,17 +239,17 @@ class ExactEngine:
         self.net = net
         self._cache: dict[frozenset, _Prepared] = {}
         self._by_query: dict[tuple, _Prepared] = {}
-        self._checked = False
+        self._evidence_components: list[Component] | None = None
+        self._verified: set[frozenset] = set()  # evidence components known to be satisfiable
 
     def component_of(self, ids) -> Component:
-        keep = relevant(self.net, ids)
-        target = set(ids)
-        for comp in components(self.net, keep):
-            if target & set(comp.variables):
-                if not target <= set(comp.variables):
-                    raise InferenceError("the atoms do not share one component")
-                return comp
-        raise InferenceError("query atom is observed")
+        free = [i for i in ids if i not in self.net.evidence]
+        if not free:
+            raise InferenceError("query atom is observed")
+        comp = component_of(self.net, relevant(self.net, ids), free[0])
+        if not set(ids) <= set(comp.variables):
+            raise InferenceError("the atoms do not share one component")
+        return comp
 
     def prepared(self, ids) -> _Prepared:
         ids_key = tuple(sorted(ids))
@@ -191,22 +266,43 @@ class ExactEngine:
     def width(self, ids) -> float:
         return self.prepared(ids).width
 
-    def check_evidence(self) -> None:
-        """Every component the evidence touches must have a positive partition function."""
-        if self._checked:
-            return
-        for comp in components(self.net, relevant(self.net, [])):
-            prep = self._cache.setdefault(frozenset(comp.variables), _Prepared(self.net, comp))
+    def check_evidence(self, covered=()) -> None:
+        """Every component the evidence touches must have a positive partition function. A component
+        inside one of the ``covered`` prepared components is skipped: that component's partition
+        function is the product of those of the evidence components in it (the query's extra
+        ancestors sum out to one), so the caller's query of it checks them."""
+        if self._evidence_components is None:
+            self._evidence_components = components(self.net, relevant(self.net, []))
+        inside = [set(p.variables) for p in covered if p.ve is not None]
+        for comp in self._evidence_components:
+            key = frozenset(comp.variables)
+            if key in self._verified or any(key <= big for big in inside):
+                continue
+            prep = self._cache.get(key)
+            if prep is None:
+                prep = self._cache[key] = _Prepared(self.net, comp)
             if prep.width <= MAX_WIDTH_BITS:
                 prep.marginal(comp.variables[0])
-        self._checked = True
+            self._verified.add(key)
 
     def marginal(self, i: int) -> np.ndarray:
-        if i in self.net.evidence:
-            out = np.zeros(len(self.net.nodes[i].values))
-            out[self.net.evidence[i]] = 1.0
-            return out
-        return self.prepared([i]).marginal(i)
+        return self.marginals([i])[i]
+
+    def marginals(self, ids) -> dict[int, np.ndarray]:
+        """Marginals of ``ids`` after checking the evidence; atoms of one component share a query."""
+        out: dict[int, np.ndarray] = {}
+        groups: dict[int, tuple[_Prepared, list[int]]] = {}
+        for i in dict.fromkeys(ids):
+            if i in self.net.evidence:
+                out[i] = np.zeros(len(self.net.nodes[i].values))
+                out[i][self.net.evidence[i]] = 1.0
+                continue
+            prep = self.prepared([i])
+            groups.setdefault(id(prep), (prep, []))[1].append(i)
+        self.check_evidence([prep for prep, _ in groups.values()])
+        for prep, group in groups.values():
+            out.update(prep.marginals(group))
+        return out
 
     def mpe(self, ids) -> dict[int, int]:
         """MAP values of ``ids`` (their component's most probable explanation)."""

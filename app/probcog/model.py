@@ -12,6 +12,8 @@ from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Union
 
+import numpy as np
+
 from app.probcog.errors import ModelError
 from app.probcog.logic import Formula, Lit, subformulas, variable_types as formula_types
 
@@ -111,11 +113,21 @@ class Model:
             raise ModelError(f"predicate {predicate!r} has unknown range {rng!r}")
         return self.domain_map[rng].values
 
+    @cached_property
+    def _by_predicate(self) -> tuple[dict, dict]:
+        frags: dict[str, tuple[Fragment, ...]] = {}
+        for f in self.fragments:
+            frags[f.child.predicate] = frags.get(f.child.predicate, ()) + (f,)
+        aggs: dict[str, Aggregator] = {}
+        for a in self.aggregators:
+            aggs.setdefault(a.child.predicate, a)
+        return frags, aggs
+
     def fragments_for(self, predicate: str) -> tuple[Fragment, ...]:
-        return tuple(f for f in self.fragments if f.child.predicate == predicate)
+        return self._by_predicate[0].get(predicate, ())
 
     def aggregator_for(self, predicate: str) -> Aggregator | None:
-        return next((a for a in self.aggregators if a.child.predicate == predicate), None)
+        return self._by_predicate[1].get(predicate)
 
     @cached_property
     def _types_cache(self) -> dict[int, tuple]:
@@ -129,6 +141,23 @@ class Model:
         types = self._variable_types(fragment)
         self._types_cache[id(fragment)] = (fragment, types)
         return types
+
+    @cached_property
+    def _tables_cache(self) -> dict[int, tuple]:
+        return {}
+
+    def table_array(self, fragment: Fragment) -> np.ndarray:
+        """The fragment's table as a read-only array shaped (parent cards..., child card), converted
+        once per model: grounding needs it for every query, and turning the 8,424 rows of the meals
+        model's usesAnyForIn table into an array costs about 3 ms each time."""
+        hit = self._tables_cache.get(id(fragment))
+        if hit is not None and hit[0] is fragment:
+            return hit[1]
+        cards = [len(self.parent_values(fragment, p)) for p in fragment.parents]
+        table = np.asarray(fragment.table, dtype=float).reshape(cards + [len(self.values(fragment.child.predicate))])
+        table.setflags(write=False)
+        self._tables_cache[id(fragment)] = (fragment, table)
+        return table
 
     def _variable_types(self, fragment: Fragment | Aggregator) -> dict[str, str]:
         atoms = [fragment.child] + ([fragment.parent] if isinstance(fragment, Aggregator)

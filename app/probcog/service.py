@@ -186,8 +186,8 @@ def answer(net: GroundNetwork, atoms, method: str = "auto", samples: int = DEFAU
         free = [i for _, i, _ in atoms if i not in net.evidence]
         method = "exact" if all(engine.width([i]) <= MAX_WIDTH_BITS for i in free) else "sampling"
     if method == "exact":
-        engine.check_evidence()
-        results = {key: float(engine.marginal(i)[v]) for key, i, v in atoms}
+        marginals = engine.marginals([i for _, i, _ in atoms])  # checks the evidence first
+        results = {key: float(marginals[i][v]) for key, i, v in atoms}
         return QueryResult(_round(results), "exact", time.perf_counter() - start, None,
                            "variable elimination"), engine
     marg, ess, algorithm = sample_marginals(net, [i for _, i, _ in atoms], samples, seed)
