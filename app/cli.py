@@ -131,15 +131,33 @@ def import_cmd(source: str = typer.Argument(..., help="a URL (http:// or https:/
 
 
 @eval_app.command("import")
-def eval_import(gold: Path = typer.Option(..., "--gold", help="gold file (JSON Lines, eval/GOLD_FORMAT.md)"),
+def eval_import(gold: Optional[Path] = typer.Option(None, "--gold", help="gold file (JSON Lines, eval/GOLD_FORMAT.md)"),
                 as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
                 cross_validate: bool = typer.Option(False, "--cv", help="leave-one-how-to-out: learn word senses "
-                                                                        "from the other how-tos of the file")) -> None:
-    """Score the importer against a gold file: the paper's Tables 2/3 and Fig. 15, plus word senses."""
+                                                                        "from the other how-tos of the file"),
+                virtualhome: Optional[Path] = typer.Option(None, "--virtualhome", help="SILVER coverage on VirtualHome "
+                                                           "descriptions (JSON Lines) instead of a gold file"),
+                limit: Optional[int] = typer.Option(None, "--limit", min=1, help="with --virtualhome: first N records")) -> None:
+    """Score the importer against a gold file: the paper's Tables 2/3 and Fig. 15, plus word senses
+    (or, with --virtualhome, silver coverage figures on VirtualHome task descriptions)."""
     from app.importer import evaluate as ev
     from app.importer.errors import ImporterError
     from app.importer.render import print_report
 
+    if virtualhome is not None:
+        from app.importer.silver import evaluate_silver, print_silver
+
+        try:
+            silver = evaluate_silver(virtualhome, limit)
+        except ImporterError as err:
+            _fail(str(err))
+        if as_json:
+            _print_json(silver.to_json())
+        else:
+            print_silver(silver)
+        return
+    if gold is None:
+        _fail("give --gold FILE (or --virtualhome FILE for silver coverage)")
     try:
         report = ev.cross_validate(gold) if cross_validate else ev.evaluate(gold)
     except ImporterError as err:

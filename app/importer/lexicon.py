@@ -8,14 +8,17 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
-from nltk.corpus.reader.wordnet import WordNetCorpusReader
 from spacy.tokens import Token
+
+from app.kb.nltk_import import WordNetCorpusReader  # NLTK without its optional SciPy stack
 
 _DATA = Path(__file__).with_name("data")
 # lexicographer files of things a robot can touch (compounds must name one of these)
 PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.object", "noun.plant",
                       "noun.animal", "noun.body"})
 _MENTAL_NOUNS = frozenset({"noun.cognition", "noun.feeling", "noun.motive", "noun.communication"})
+_PLACELESS_VERBS = frozenset({"verb.change", "verb.cognition", "verb.perception", "verb.consumption",
+                              "verb.social", "verb.communication", "verb.emotion", "verb.competition"})
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 
 
@@ -70,6 +73,38 @@ class Lexicon:
         """A verb in its base form (a sentence-initial one is then the imperative verb)."""
         return word.isalpha() and bool(self.wn.lemmas(word, "v")) and self.wn.morphy(word, "v") == word
 
+    def placeless(self, lemma: str) -> bool:
+        """A verb that neither moves, touches nor heats its object (WordNet's first sense is one of
+        change or of the mind: "empty", "dry", "check"), so "under the pot" behind its object tells
+        which object ("empty the saucer under the pot"), while "put/rinse/broil ... under" is the
+        action's place."""
+        senses = self.wn.synsets(lemma, "v")
+        if not senses or senses[0].lexname() not in _PLACELESS_VERBS:
+            return False
+        kinds = {n for s in senses[:2] for h in [s, *s.closure(lambda x: x.hypernyms())] for n in h.lemma_names()}
+        return not kinds & {"heat", "cook"}
+
+    def same_kind(self, word: Token, partner: Token) -> bool:
+        """Two coordinated words name the same kind of thing (some WordNet noun sense of both is a
+        food: "salt and pepper"; "a spoon and discard", "the pan and cook" share none; of two
+        abstract words, both attributes: "freshness and color"): then the first is a noun too,
+        whatever else it could be."""
+        mine = {s.lexname() for s in self.wn.synsets(word.lower_, "n")}
+        theirs = {s.lexname() for s in self.wn.synsets(self.noun_lemma(partner.lemma_.lower(), partner.lower_), "n")}
+        return bool(mine & theirs & PHYSICAL) if theirs & PHYSICAL else bool(mine & theirs)
+
+    def takes_clause(self, lemma: str) -> bool:
+        """Some WordNet sense has the frame "Somebody ----s that CLAUSE" ("check that it is off")."""
+        return any(f in (26, 34) for s in self.wn.synsets(lemma, "v") for f in s.frame_ids())
+
+    def moves_itself(self, lemma: str) -> bool:
+        """WordNet's first sense is a motion ("walk down the hall", "pour down the drain")."""
+        senses = self.wn.synsets(lemma, "v")
+        return bool(senses) and senses[0].lexname() == "verb.motion"
+
+    def has_adjective(self, word: str) -> bool:
+        return bool(self.wn.synsets(word, "a") or self.wn.synsets(word, "s"))
+
     def physical(self, lemma: str) -> bool:
         """Some noun sense of the word names a thing a robot can touch."""
         return any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
@@ -79,8 +114,8 @@ class Lexicon:
 
     def adjective_like(self, tok: Token) -> bool:
         """A bare word the tagger took for a noun that WordNet knows mostly as an adjective."""
-        if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in tok.children):
-            return False
+        if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") or c.lower_ == "of" for c in tok.children):
+            return False    # "most of the fat" names the fat
         word = tok.lower_
         return len(self.wn.synsets(word, "a")) + len(self.wn.synsets(word, "s")) > len(self.wn.synsets(word, "n"))
 

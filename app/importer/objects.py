@@ -26,6 +26,14 @@ class ObjectBuilder:
         """``Obj(noun, adjectives, preps, quantity)`` for a noun token, following "400 ml of milk"."""
         if tok.lower_ in PRONOUNS:
             return (replace(ante, coref=True, quantity=None) if ante is not None else None), set()
+        of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+        inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None) if of is not None else None
+        if inner is not None and tok.pos_ in ("ADJ", "DET", "PRON") and not self.lex.has_noun(tok.lower_):
+            return self.build(inner, ante, depth + 1)   # "most of the fat", "some of the water"
+        if tok.pos_ == "ADV":   # "in half/amod diagonally/pobj": the noun is the one the parser hung below
+            below = next((c for c in tok.children if c.dep_ in ("compound", "amod", "nmod") and c.pos_ in ("NOUN", "PROPN")), None)
+            if below is not None or not self.lex.has_noun(tok.lemma_.lower()):
+                return self.build(below, ante, depth + 1) if below is not None else (None, set())
         if Q.glued(tok) is None and (tok.pos_ in ("PRON", "DET", "VERB", "AUX", "ADP", "SCONJ", "PUNCT", "NUM", "X", "SYM")
                                      or not _WORDLIKE.fullmatch(tok.text) or depth > 4):
             head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
@@ -36,8 +44,6 @@ class ObjectBuilder:
             head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
             if head is not None:
                 return self.build(head, ante, depth + 1)
-        of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
-        inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None) if of is not None else None
         unit, glued = Q.unit_of(tok), Q.glued(tok)
         if inner is not None and (glued or (unit and unit.kind in ("amount", "indefinite")) or Q.number_value(tok)):
             obj, qtoks = self.build(inner, ante, depth + 1)
@@ -76,9 +82,16 @@ class ObjectBuilder:
             return prior or ante
         # "if you are packing it for lunch, wrap it": a repeated pronoun refers to what the first did
         first = next((t for t in tok.sent if t.lower_ == tok.lower_), tok)
-        for t in reversed(tok.sent[: first.i - tok.sent.start]):
-            if t.pos_ in ("NOUN", "PROPN", "ADJ") and t.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj"):
+        return self.mentioned(tok.sent[: first.i - tok.sent.start], tok.lower_) or ante
+
+    def mentioned(self, tokens, pronoun: str | None = None) -> Obj | None:
+        """The last thing named among ``tokens`` that ``pronoun`` can refer to: "it" to no plural
+        ("lay the fillets on it": the grill), "them" to a plural (any, without a pronoun)."""
+        for t in reversed(list(tokens)):
+            if t.pos_ in ("NOUN", "PROPN", "ADJ") and t.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "attr"):
+                if pronoun is not None and (t.tag_ in ("NNS", "NNPS")) != (pronoun == "them"):
+                    continue
                 obj, _ = self.build(t, None)
                 if obj is not None and (self.lex.physical(obj.noun.lemma) or not self.lex.has_noun(obj.noun.lemma)):
                     return obj
-        return ante
+        return None

@@ -16,9 +16,9 @@ from spacy.tokens import Doc, Span
 from app.importer.lexicon import Lexicon
 
 
-def prepare_doc(nlp: Language, lex: Lexicon, text: str) -> Doc:
+def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool = True) -> Doc:
     doc = nlp(text)
-    fixed = _lowercase_initial_verbs(lex, doc)
+    fixed = _lowercase_initial_verbs(lex, doc) if lowercase_initial else text
     if fixed != text:
         doc = nlp(fixed)
     spans: list[Span] = []

@@ -19,6 +19,7 @@ _DATA = Path(__file__).with_name("data")
 _NUMBER = re.compile(r"^(\d+(?:[.,]\d+)?)$")
 _FRACTION = re.compile(r"^(\d+)/(\d+)(?:st|nd|rd|th|ths|rds|nds|s)?$")
 _RANGE = re.compile(r"^(\d+(?:\.\d+)?)[-–](\d+(?:\.\d+)?)$")
+_FREQUENCY = {"every", "each", "once", "twice", "thrice", "per"}
 _GLUED = re.compile(r"^(\d+(?:\.\d+)?)([a-z]+)$")   # "400ml"
 _TEMPERATURE = re.compile(
     r"(\d+(?:\.\d+)?)\s*(?:°|º|degrees?|deg\.?)\s*(f|c|fahrenheit|celsius|centigrade)\b"
@@ -53,7 +54,8 @@ def number_words() -> dict[str, float]:
 
 def unit_of(tok: Token) -> Unit | None:
     """The unit a noun token names ("cups" -> cup, "ml" -> milliliter), else None."""
-    for form in (tok.lower_, tok.lemma_.lower(), tok.lower_.rstrip("s")):
+    low = tok.lower_
+    for form in (low, tok.lemma_.lower(), low.rstrip("s"), low[:-2] if low.endswith("es") else low):   # "pinches"
         if form in units():
             return units()[form]
     return None
@@ -67,7 +69,7 @@ def number_value(tok: Token, *, allow_article: bool = False) -> float | None:
     if m := _FRACTION.match(text):
         den = int(m.group(2))
         return round(int(m.group(1)) / den, 4) if den else None
-    if text in ("a", "an") and not allow_article:
+    if text in ("a", "an", "another") and not allow_article:
         return None
     return number_words().get(text)
 
@@ -84,11 +86,11 @@ def count_of(noun: Token, allow_article: bool = False) -> tuple[float, float | N
     """The number (or range) modifying a noun: "3 tea bags", "1 to 2 teaspoons", "3 or 4", "10-15"."""
     children = sorted(noun.children, key=lambda c: c.dep_ == "det")   # "a few drops": "few" first
     for child in children:
-        if child.dep_ not in ("nummod", "quantmod", "det", "amod", "compound") or child.i > noun.i:
+        if child.dep_ not in ("nummod", "quantmod", "det", "amod", "compound", "predet") or child.i > noun.i:
             continue
         if m := _RANGE.match(child.lower_):
             return float(m.group(1)), float(m.group(2))
-        value = number_value(child, allow_article=allow_article and child.dep_ == "det")
+        value = number_value(child, allow_article=allow_article and child.dep_ in ("det", "nummod"))   # "at least an hour"
         if value is None:
             continue
         lower = [number_value(q) for q in child.children if q.dep_ == "quantmod" and q.i < child.i]
@@ -139,8 +141,15 @@ def blank_temperatures(text: str) -> tuple[str, list[tuple[int, Quant]]]:
     return "".join(chars), [(start, q) for start, _, q in found]
 
 
+def frequency(noun: Token) -> bool:
+    """ "every few minutes", "once a week", "twice a day": how often, which is no duration."""
+    return any(c.lower_ in _FREQUENCY for c in noun.children if c.dep_ in ("det", "advmod", "predet", "quantmod", "amod"))
+
+
 def duration(noun: Token) -> Quant | None:
     """A duration headed by a time unit ("10 minutes", "a couple of hours", "10 to 15 minutes")."""
+    if frequency(noun):
+        return None
     unit = unit_of(noun)
     if unit is not None and unit.kind == "time":
         counted = count_of(noun, allow_article=True)      # "for an hour"

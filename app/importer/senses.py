@@ -4,80 +4,59 @@ The disambiguator follows the paper's observation that a verb's sense is tied to
 prepositions ("take ... from" is TakingSomething, "take ... to" is PuttingSomethingSomewhere) and
 to its objects.  A candidate sense is scored by
 
-* learned counts (``data/sense_counts.json``, made by :func:`train` from annotated how-tos):
-  how often the lemma had this sense, overall and with each preposition;
+* learned counts (``data/sense_counts.json``, made by :func:`train` from annotated how-tos,
+  ``sense_counts.py``): how often the lemma had this sense, and for verbs with each preposition
+  and kind of landmark ("to" a setting, "to" a thing);
 * whether WordNet's sense maps to a household concept at all (``app.kb.mapping``): nouns that name
   household things and verbs that name actions the robot knows are preferred;
+* for nouns with several household senses, the context (``sense_context.py``): the instruction's
+  and the how-to's words reweight the learned counts, so a pot among plants is a flowerpot; and
+  the chosen verb's selectional preference ("drink the coffee": a beverage);
 * for verbs, the original importer's statistics (``app.kb.disambiguation_data``): how often the
-  sense's action concept occurred with these prepositions; and the ontology's completeness check:
-  a sense whose action has all its required roles filled by the objects and landmarks (with the
-  roles' ranges) is preferred ("set the table" without a goal is arranging, not putting);
+  sense's action concept occurred with these prepositions; the ontology's completeness check
+  (a sense whose action has all its required roles filled is preferred: "set the table" without a
+  goal is arranging, not putting) and its selectional preferences ("bring the cup to the table"
+  is no change of state); WordNet's sentence frames (a sense without a direct object in any frame
+  does not fit "move the chair");
 * WordNet's sense order (its frequency ranking) as the prior.
+
+The action concept of a sense is its synset's first concept, or the one the verb names ("thaw"
+is Thawing though WordNet files it with "melt").
 """
 from __future__ import annotations
 
-import json
+import math
 import re
-from collections import defaultdict
 from dataclasses import replace
-from pathlib import Path
-from typing import Iterable, Mapping
 
+from app.importer.sense_context import ContextModel, context_words
+from app.importer.sense_counts import COUNTS_PATH, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
 
-COUNTS_PATH = Path(__file__).with_name("data") / "sense_counts.json"
+__all__ = ["COUNTS_PATH", "SenseCounts", "SenseDisambiguator", "train"]
+
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
 _ABSTRACT = {"noun.act", "noun.event", "noun.feeling", "noun.cognition", "noun.communication", "noun.time",
              "noun.motive"}    # what no robot can act on
 _W_LEARNED, _W_MAPPED, _W_PREP, _W_COMPLETE = 3.0, 1.5, 1.0, 0.8
 _ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence
+_W_FRAME = 1.0  # a sense without a transitive sentence frame, used with a direct object
+_W_PREF = 1.5   # a misfit of the ontology's selectional preferences (the action's usual objects, goals)
+_W_SEL = 1.0    # a noun sense that fits what the chosen verb sense usually acts on
+_NOUN_ALPHA = 1.0   # pseudo-annotations of each household sense of a noun ...
+_GAMMA = 1.5        # ... reweighted by exp(_GAMMA * context fit)
 
 
-class SenseCounts:
-    """Counts learned from annotated instructions: lemma -> synset (-> preposition) -> n."""
-
-    def __init__(self, data: Mapping | None = None) -> None:
-        data = data or {}
-        self.noun: dict[str, dict[str, int]] = defaultdict(dict, data.get("noun", {}))
-        self.verb: dict[str, dict[str, int]] = defaultdict(dict, data.get("verb", {}))
-        self.verb_prep: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_prep", {}))
-
-    @classmethod
-    def load(cls, path: Path = COUNTS_PATH) -> "SenseCounts":
-        if not path.is_file():
-            return cls()
-        return cls(json.loads(path.read_text(encoding="utf-8")))
-
-    def save(self, path: Path = COUNTS_PATH) -> None:
-        data = {"noun": self.noun, "verb": self.verb, "verb_prep": self.verb_prep}
-        path.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
-
-    def add(self, table: dict, lemma: str, synset: str, n: int = 1) -> None:
-        row = table.setdefault(lemma, {})
-        row[synset] = row.get(synset, 0) + n
-
-    def share(self, table: dict, lemma: str, synset: str) -> float:
-        row = table.get(lemma) or {}
-        total = sum(row.values())
-        return row.get(synset, 0) / total if total else 0.0
-
-
-def train(gold_records: Iterable[Mapping], counts: SenseCounts | None = None) -> SenseCounts:
-    """Count the annotated senses of gold records (the format of ``eval/GOLD_FORMAT.md``)."""
-    counts = counts or SenseCounts()
-    for record in gold_records:
-        for ins in record.get("instructions", []):
-            verb = ins["verb"]
-            if verb.get("synset"):
-                counts.add(counts.verb, verb["lemma"], verb["synset"])
-                for p in ins.get("preps", []) or [{"prep": ""}]:
-                    counts.verb_prep.setdefault(verb["lemma"], {})
-                    counts.add(counts.verb_prep[verb["lemma"]], p["prep"], verb["synset"])
-            nouns = list(ins.get("objects", [])) + [o for p in ins.get("preps", []) for o in p["objects"]]
-            for o in nouns:
-                if o.get("synset"):
-                    counts.add(counts.noun, o["lemma"], o["synset"])
-    return counts
+def _gerunds(verb: str) -> set[str]:
+    """The -ing forms English spelling allows: store -> storing, mop -> mopping, lie -> lying."""
+    forms = {verb + "ing"}
+    if verb.endswith("ie"):
+        forms.add(verb[:-2] + "ying")
+    elif verb.endswith("e") and not verb.endswith("ee"):
+        forms.add(verb[:-1] + "ing")
+    if len(verb) > 2 and verb[-1] not in "aeiouwxy" and verb[-2] in "aeiou" and verb[-3] not in "aeiou":
+        forms.add(verb + verb[-1] + "ing")
+    return forms
 
 
 class SenseDisambiguator:
@@ -86,11 +65,19 @@ class SenseDisambiguator:
     def __init__(self, wordnet, mapping, ontology, stats, counts: SenseCounts | None = None) -> None:
         self.wn, self.mapping, self.onto, self.stats = wordnet, mapping, ontology, stats
         self.counts = counts if counts is not None else SenseCounts.load()
-        self._noun_cache: dict[str, Word] = {}
+        self.context = ContextModel(wordnet, mapping, ontology, self.counts.noun_context)
+        self._noun_cache: dict[tuple, Word] = {}
+        self._frames: dict[str, bool] = {}
 
     def use_counts(self, counts: SenseCounts) -> None:
         """Switch to other learned counts (cross-validation); cached noun senses are dropped."""
         self.counts = counts
+        self.context = ContextModel(self.wn, self.mapping, self.onto, counts.noun_context)
+        self._noun_cache.clear()
+
+    def begin_howto(self, texts) -> None:
+        """The title and steps of the how-to about to be annotated: context for noun senses."""
+        self.context.set_howto(texts)
         self._noun_cache.clear()
 
     # --- nouns ----------------------------------------------------------------------------
@@ -101,39 +88,60 @@ class SenseDisambiguator:
         concept = self.mapping.concept_for_synset(synset, wordnet=self.wn)
         return concept if concept and self.onto.has_class(concept) else None
 
-    def noun(self, lemma: str) -> Word:
-        if lemma in self._noun_cache:
-            return self._noun_cache[lemma]
+    def _household(self, synset: str) -> bool:
+        direct = self.mapping.concepts_for_synset(synset)
+        return bool(direct) and self.onto.has_class(direct[0]) and self.onto.is_household(direct[0])
+
+    def noun(self, lemma: str, local: tuple[str, ...] = (), prefer: tuple[str, ...] = ()) -> Word:
+        """The noun's sense: learned counts, household concepts, WordNet's order -- and, when
+        several senses name household things, the context: the learned counts of those senses
+        (plus ``_NOUN_ALPHA`` each) are reweighted by how well each fits the instruction's words
+        ``local`` and the how-to's (``sense_context.py``), so a pot among soil and plants is a
+        flowerpot even if the training how-tos only ever cooked in pots.  ``prefer``: classes the
+        verb's action usually acts on ("drink the coffee" is the beverage)."""
+        key = (lemma, local, prefer)
+        if key in self._noun_cache:
+            return self._noun_cache[key]
         cands = [s.name() for s in self.wn.synsets(lemma, "n")]
+        household = {name: self._household(name) for name in cands}
+        learned = {name: self.counts.share(self.counts.noun, lemma, name) for name in cands}
+        homes = [name for name in cands if household[name]]
+        if len(homes) >= 2:
+            fits = self.context.fits(lemma, homes, local)
+            row = self.counts.noun.get(lemma, {})
+            weights = {n: (row.get(n, 0) + _NOUN_ALPHA * household[n]) * math.exp(_GAMMA * fits.get(n, 0.0))
+                       for n in cands}
+            total = sum(weights.values())
+            learned = {n: w / total for n, w in weights.items()}
         scored = []
         for rank, name in enumerate(cands):
-            direct = self.mapping.concepts_for_synset(name)
-            household = bool(direct) and self.onto.has_class(direct[0]) and self.onto.is_household(direct[0])
-            score = (_W_LEARNED * self.counts.share(self.counts.noun, lemma, name)
-                     + _W_MAPPED * household + 1.0 / (rank + 1))
+            score = _W_LEARNED * learned[name] + _W_MAPPED * household[name] + 1.0 / (rank + 1)
+            if prefer and household[name]:
+                concept = self.mapping.concepts_for_synset(name)[0]
+                score += _W_SEL * any(self.onto.is_a(concept, c) for c in prefer)
             scored.append((score, -rank, name))
         scored.sort(reverse=True)
         ranked = tuple(n for _, _, n in scored)
         best = ranked[0] if ranked else None
         word = Word(lemma, "NOUN", best, self.concept(best), ranked)
-        self._noun_cache[lemma] = word
+        self._noun_cache[key] = word
         return word
 
-    def obj(self, o: Obj) -> Obj:
-        o = self._decompose(o)
-        noun = self.noun(o.noun.lemma)
-        if o.adjectives and noun.synset:
+    def obj(self, o: Obj, local: tuple[str, ...] = (), prefer: tuple[str, ...] = ()) -> Obj:
+        o = self._decompose(o, local)
+        noun = self.noun(o.noun.lemma, local, prefer)
+        if noun.synset:
             noun = replace(noun, concept=self._concept_for_modifiers(noun, o.adjectives))
-        return replace(o, noun=noun, preps=tuple(self.prep(p) for p in o.preps))
+        return replace(o, noun=noun, preps=tuple(self.prep(p, local) for p in o.preps))
 
-    def _decompose(self, o: Obj) -> Obj:
+    def _decompose(self, o: Obj, local: tuple[str, ...] = ()) -> Obj:
         """ "fresh water": a compound of a mere adjective (no noun sense) and a noun, whose sense is a
         kind of the noun's with the same concept, names nothing the robot tells apart -- the thing
         is the noun with an adjective ("wooden spoon" is a WoodenSpoon and stays one)."""
         modifier, _, head = o.noun.lemma.rpartition("_")
         if not modifier or "_" in modifier or self.wn.synsets(modifier, "n") or not self.wn.synsets(modifier, "a"):
             return o
-        whole, part = self.noun(o.noun.lemma), self.noun(head)
+        whole, part = self.noun(o.noun.lemma, local), self.noun(head, local)
         if whole.concept is None or whole.concept != part.concept or part.synset is None:
             return o
         kinds = {h.name() for s in self.wn.synsets(o.noun.lemma, "n") for h in s.closure(lambda x: x.hypernyms())}
@@ -143,7 +151,8 @@ class SenseDisambiguator:
 
     def _concept_for_modifiers(self, noun: Word, modifiers: tuple[str, ...]) -> str | None:
         """Among the concepts of a synset, the one the modifiers ask for: a "dishwasher rack" is a
-        RackOfDishwasher, an "oven rack" or a "drying rack" is not (it names another whole)."""
+        RackOfDishwasher, an "oven rack" or a "drying rack" is not (it names another whole); a
+        bare "rack" is the dishwasher's in a how-to about the dishwasher."""
         concepts = [c for c in self.mapping.concepts_for_synset(noun.synset) if self.onto.has_class(c)]
         if len(concepts) < 2:
             return noun.concept
@@ -152,39 +161,52 @@ class SenseDisambiguator:
         for c in concepts:
             if wanted & set(words[c]):
                 return c
+        if not modifiers:   # no modifier says which: the how-to may ("the rack" of loading a dishwasher)
+            head = set(noun.lemma.split("_"))
+            for c in concepts:
+                if any(w not in head and self.context.stems(w) & self.context.howto for w in words[c]):
+                    return c
         head = set(noun.lemma.split("_"))
         for c in concepts:
             if not any(w not in head and self.onto.has_class(w.capitalize()) for w in words[c]):
                 return c
         return noun.concept
 
-    def prep(self, p: Prep) -> Prep:
-        return replace(p, objects=tuple(self.obj(o) for o in p.objects))
+    def prep(self, p: Prep, local: tuple[str, ...] = (), prefer: tuple[str, ...] = ()) -> Prep:
+        return replace(p, objects=tuple(self.obj(o, local, prefer) for o in p.objects))
 
     # --- verbs ----------------------------------------------------------------------------
 
     def verb(self, ins: Instr, objects: tuple[Obj, ...], annotated_preps: tuple[Prep, ...] = ()) -> Word:
         lemma = ins.verb.lemma
         preps = [p.word for p in ins.preps] or [""]
+        by_word = {p.word: p for p in annotated_preps}
+        keys = [prep_key(p, concept_kind(self.onto, by_word[p].objects[0].noun.concept)
+                         if p in by_word and by_word[p].objects else None) for p in preps]
         filled = self._filled_slots(ins, objects, annotated_preps)
         cands = [s.name() for s in self.wn.synsets(lemma, "v")]
         scored = []
         for rank, name in enumerate(cands):
-            concept = self._action_concept(name)
+            concept = self._action_concept(name, lemma)
             learned = self.counts.share(self.counts.verb, lemma, name)
-            by_prep = self.counts.verb_prep.get(lemma, {})
-            learned_prep = sum(self.counts.share(by_prep, p, name) for p in preps) / len(preps)
+            by_prep = self.counts.verb_prep_kind.get(lemma) or self.counts.verb_prep.get(lemma, {})
+            used = keys if lemma in self.counts.verb_prep_kind else preps
+            learned_prep = sum(self.counts.share(by_prep, k, name) for k in used) / len(used)
             score = _W_LEARNED * (learned + learned_prep) / 2 + 1.0 / (rank + 1)
             if concept is not None:
                 score += _W_MAPPED + _W_PREP * self._prep_fit(concept, preps)
                 # the ontology's completeness check as evidence: "set the table" (no goal) is not
                 # putting something somewhere but arranging it
                 score += _W_COMPLETE * (not self.onto.missing_roles(concept, filled))
+                # what the action usually acts on: "bring the cup to the table" is no change of state
+                score += _W_PREF * self.onto.preference_fit(concept, filled["object"], filled.get("goal", ()))
+            if objects and not self._transitive(name):
+                score -= _W_FRAME    # "move the chair" is not travelling: that sense takes no object
             scored.append((score, -rank, name))
         scored.sort(reverse=True)
         ranked = tuple(n for _, _, n in scored)
         best = ranked[0] if ranked else None
-        return Word(lemma, "VERB", best, self._action_concept(best) if best else None, ranked)
+        return Word(lemma, "VERB", best, self._action_concept(best, lemma) if best else None, ranked)
 
     def _filled_slots(self, ins: Instr, objects: tuple[Obj, ...], preps: tuple[Prep, ...]) -> dict[str, list]:
         slots: dict[str, list] = {"object": [o.noun.concept for o in objects]}
@@ -199,11 +221,31 @@ class SenseDisambiguator:
         slots["condition"] = [None] if ins.condition else []
         return slots
 
-    def _action_concept(self, synset: str) -> str | None:
-        for concept in self.mapping.concepts_for_synset(synset):
-            if self.onto.has_class(concept) and self.onto.is_action(concept):
-                return concept
-        return None
+    def _action_concept(self, synset: str, lemma: str | None = None) -> str | None:
+        """The synset's first action concept -- or, among its concepts, the one the verb itself
+        names, unless that is broader: "thaw" is Thawing and "melt" Melting though WordNet files
+        both under one synset, "mop" is MoppingAFloor, "store" Storing; "take up" (a way to
+        scoop) stays Scooping rather than the broader TakingSomething."""
+        concepts = [c for c in self.mapping.concepts_for_synset(synset)
+                    if self.onto.has_class(c) and self.onto.is_action(c)]
+        if not concepts:
+            return None
+        if lemma:
+            forms = _gerunds(lemma.split("_")[0])
+            for c in concepts:
+                words = {w.lower() for w in re.findall(r"[A-Z][a-z]+", c)}
+                if words & forms and (c == concepts[0] or not self.onto.is_a(concepts[0], c)):
+                    return c
+        return concepts[0]
+
+    def _transitive(self, synset: str) -> bool:
+        """Whether one of WordNet's sentence frames of the sense has a direct object
+        ("Somebody ----s something"): "travel" has none, "move" (cause to move) has."""
+        if synset not in self._frames:
+            lemma = self.wn.synset(synset).lemmas()[0]
+            self._frames[synset] = any({"something", "somebody"} & set(f.split()[2:])
+                                       for f in lemma.frame_strings())
+        return self._frames[synset]
 
     def _prep_fit(self, concept: str, preps: list[str]) -> float:
         # P(preposition | action), smoothed towards the overall P(preposition): an action the
@@ -224,10 +266,23 @@ class SenseDisambiguator:
         return synset is not None and self.wn.synset(synset).lexname() in _ABSTRACT
 
     def annotate(self, ins: Instr) -> Instr:
-        objects = tuple(self.obj(o) for o in ins.objects)
-        preps = tuple(self.prep(p) for p in ins.preps)
+        """Senses of the nouns (in their context), the verb, then once more the nouns the verb's
+        action has a preference for, and the verb again with them."""
+        local = tuple(sorted(set(context_words(ins))))
+        objects = tuple(self.obj(o, local) for o in ins.objects)
+        preps = tuple(self.prep(p, local) for p in ins.preps)
         verb = self.verb(ins, objects, preps)
+        if verb.concept is not None:
+            want_object, want_goal = self.onto.preferences(verb.concept)
+            if want_object or want_goal:
+                objects = tuple(self.obj(o, local, want_object) for o in ins.objects)
+                preps = tuple(self.prep(p, local, want_goal if self._is_goal(p) else ()) for p in ins.preps)
+                verb = self.verb(ins, objects, preps)
         return replace(ins, verb=verb, objects=objects, preps=preps, action=verb.concept)
+
+    def _is_goal(self, p: Prep) -> bool:
+        spec = self.onto.preposition(p.word)
+        return spec is not None and spec.kind in ("goal", "destination", "level")
 
     def is_command(self, ins: Instr) -> bool:
         """An instruction names an action: a verb WordNet knows that is not a bare verb of feeling or
@@ -236,7 +291,7 @@ class SenseDisambiguator:
         if not ins.verb.candidates:
             return False
         lexname = self.wn.synset(ins.verb.candidates[0]).lexname()
-        mapped = any(self._action_concept(c) for c in ins.verb.candidates[:3])
+        mapped = any(self._action_concept(c, ins.verb.lemma) for c in ins.verb.candidates[:3])
         bare = not (ins.objects or ins.preps or ins.time or ins.quantities)
         if ins.objects and not ins.preps and all(self._abstract(o.noun.synset) for o in ins.objects):
             return False    # "have fun cooking", "take your time": no action on no thing
@@ -246,12 +301,17 @@ class SenseDisambiguator:
 
 
 def main(argv: list[str] | None = None) -> None:
-    """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``."""
+    """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
+    shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
+    ``tests/fixtures/importer/heldout`` and ``tests/fixtures/importer/dev2`` -- never from the blind
+    ``heldout2`` / ``heldout3`` (refused)."""
     import sys
 
     from app.importer.evaluate import read_gold
 
     paths = argv if argv is not None else sys.argv[1:]
+    if any("heldout2" in p or "heldout3" in p for p in paths):
+        raise SystemExit("heldout2 / heldout3 are blind test sets: never train on them")
     counts = SenseCounts()
     for path in paths:
         counts = train(read_gold(path), counts)

@@ -71,6 +71,7 @@ class Importer:
     def import_steps(self, title: str, steps: list[StepText], source: str | None = None,
                      *, require_instructions: bool = True) -> FormalHowTo:
         builder = FormalBuilder(self.ontology)
+        self.senses.begin_howto([title, *(s.text for s in steps)])   # context for noun senses
         title_instr, _ = self.instructions(_title_command(title), None)
         task, task_args = task_of(list(title_instr), builder)
         imported, actions, failures = [], [], []

@@ -16,6 +16,9 @@ CONDITION_MARKS = {"if", "when", "once", "until", "after", "before", "as", "whil
 NEXT_HEADS = {"next", "close", "near", "adjacent"}
 GOAL_PREPS = {"in", "into", "on", "onto", "to"}
 LOCATIVE_PREPS = {"in", "inside", "on", "under", "beneath", "near", "behind", "at", "by", "next_to", "inside_of"}
+STATIC_PREPS = {"under", "beneath", "below", "underneath", "behind", "inside", "beside", "near", "next", "above"}
+SPATIAL_PREPS = GOAL_PREPS | LOCATIVE_PREPS | NEXT_HEADS | {"into", "onto", "over", "above", "below", "beside", "from",
+                                                          "off", "out", "outside", "underneath", "between", "across"}
 
 
 def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
@@ -84,11 +87,14 @@ def original_offset(offset: int, removed: list[tuple[int, int]]) -> int:
     return offset + sum(n for at, n in removed if at < offset)
 
 
-def coordinated(tok: Token) -> list[Token]:
-    """A noun and the nouns coordinated with it ("the tea, the milk and the sugar")."""
+def coordinated(tok: Token, stop: frozenset[int] | set[int] = frozenset()) -> list[Token]:
+    """A noun and the nouns coordinated with it ("the tea, the milk and the sugar"), but none from
+    ``stop`` on (the second object of a gapped clause)."""
     out, stack = [], [tok]
     while stack:
         t = stack.pop(0)
+        if t.i in stop:
+            continue
         out.append(t)
         for c in t.children:
             if c.dep_ == "conj" and c.pos_ not in ("VERB", "AUX", "CCONJ", "PUNCT", "SCONJ", "X", "NUM"):
@@ -125,10 +131,21 @@ def after_verb_or_object(verb: Token, tok: Token) -> bool:
 
 
 def new_clause(verb: Token) -> bool:
-    """A verb the parser hung as ``dep`` under a statement starts a sentence of its own only behind a
-    punctuation mark or a conjunction ("it is done; serve it"), not in "this helps the bread stay"."""
-    before = verb.left_edge.i - 1
-    return before >= 0 and verb.doc[before].pos_ in ("PUNCT", "CCONJ")
+    """A verb the parser hung as ``dep`` starts a clause of its own only behind a punctuation mark, a
+    conjunction, "then" or a removed parenthetical ("it is done; serve it"), not in "this helps the
+    bread stay" or "turn the pot a quarter turn"."""
+    first = next((t for t in verb.subtree if not t.is_punct), verb)     # the comma may hang on the verb
+    before = first.i - 1
+    return before >= 0 and (verb.doc[before].pos_ in ("PUNCT", "CCONJ", "SPACE") or verb.doc[before].lower_ == "then")
+
+
+def comma_splice(verb: Token) -> bool:
+    """ "The pan is hot, add the oil": a base-form verb with no subject, joined by a bare comma to a
+    statement about a thing, is a command of its own (the parser made it a conjunct)."""
+    first = next((t for t in verb.subtree if not t.is_punct), verb)
+    return (verb.dep_ == "conj" and verb.tag_ == "VB" and first.i > 0 and verb.doc[first.i - 1].text in (",", ";")
+            and not any(c.dep_ in ("nsubj", "nsubjpass") for c in verb.children)
+            and not any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children))   # "the oil will ..., help"
 
 
 def leading_command(verb: Token) -> bool:
@@ -186,3 +203,40 @@ def share_objects(instructions: list) -> None:
         if not a.objects and not a.preps and b.objects and b.verb.head.i == a.verb.i and b.verb.dep_ == "conj" \
                 and all(t.pos_ in ("CCONJ", "PUNCT") for t in between):
             a.objects = [replace(o, quantity=None) for o in b.objects]
+
+
+def gapped(verb: Token, dobjs: list[Token], preps: list[Token]) -> list[tuple[Token, list[Token]]]:
+    """ "Put the cups in the top rack and the plates in the bottom rack": behind the verb's object and
+    its first phrase, a coordinated noun with a phrase of the same kind is the object of a second
+    instruction whose verb is left out (gapping).  The parser hangs that noun on the first landmark,
+    the object or the verb, and its phrase on the noun or the verb.  Returns (noun, its phrases)."""
+    if not dobjs:
+        return []
+    first = min((p for p in preps if p.i > dobjs[0].i), key=lambda p: p.i, default=None)
+    if first is None:
+        return []
+    candidates = [c for c in first.subtree if c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") and c.head.pos_ in ("NOUN", "PROPN")]
+    candidates += [c for h in [verb, *dobjs] for c in h.children if c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") and c.i > first.i]
+    out: list[tuple[Token, list[Token]]] = []
+    for noun in sorted(candidates, key=lambda c: c.i):
+        own = [p for p in noun.children if p.dep_ == "prep" and p.lower_ != "of"]
+        own += [p for a in noun.children if a.dep_ == "advmod" and a.lower_ in NEXT_HEADS for p in a.children if p.dep_ == "prep"]
+        nxt = min((c.i for c in candidates if c.i > noun.i), default=len(noun.doc))
+        own = own or [p for p in preps if noun.i < p.i < nxt and p.i != first.i]
+        determined = lambda t: any(c.dep_ in ("det", "poss", "nummod") for c in t.children)    # noqa: E731
+        if determined(dobjs[0]) and not determined(noun):
+            continue    # "transfer the chickpeas to a processor and pulse into ...": no object like the first
+        if own and _parallel(first, own[0]) and not any(noun.i in {t.i for t in n.subtree} for n, _ in out):
+            out.append((noun, own))
+    return out
+
+
+def _parallel(a: Token, b: Token) -> bool:
+    """Two phrases of one kind: the same preposition, or two places ("in the rack", "on the shelf")."""
+    word = lambda p: p.head.lower_ if p.head.lower_ in NEXT_HEADS else p.lower_    # noqa: E731
+    return word(a) == word(b) or (word(a) in SPATIAL_PREPS and word(b) in SPATIAL_PREPS)
+
+
+def outside(tokens: list[Token], stop: set[int]) -> list[Token]:
+    """The tokens that are not in (nor under) a token of ``stop``."""
+    return [t for t in tokens if t.i not in stop and not any(a.i in stop for a in t.ancestors)]

@@ -108,7 +108,11 @@ class Ontology:
         self._read_relations(graph)
         self._read_roles(graph)
         self._read_prepositions(graph)
+        self._prefs: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {}
         self._read_refinements(graph)
+        self._read_preferences(graph)
+        self._context_words = {self._known(_name(n), "context words"): str(w)
+                               for n, w in graph.subject_objects(CG.contextWords)}
         self._read_physical(graph)
 
     # --- loading ------------------------------------------------------------------------------
@@ -185,6 +189,13 @@ class Ontology:
                 names(node, CG.whenObjectIsA), names(node, CG.whenGoalIsA), int(g.value(node, CG.priority)),
                 str(g.value(node, CG.refinesOnlyExactly)) == "true"))
         self._refinements.sort(key=lambda r: r.priority)
+
+    def _read_preferences(self, g: rdflib.Graph) -> None:
+        for node in g.subjects(RDF.type, CG.SelectionalPreference):
+            action = self._known(_name(g.value(node, CG.preferenceOf)), "preference")
+            self._prefs[action] = tuple(
+                tuple(sorted(self._known(_name(o), "preference") for o in g.objects(node, pred)))
+                for pred in (CG.prefersObject, CG.prefersGoal))
 
     def _read_physical(self, g: rdflib.Graph) -> None:
         for node, x in g.subject_objects(CG.sizeX):
@@ -302,6 +313,31 @@ class Ontology:
             if not ok:
                 missing.append(name)
         return tuple(missing)
+
+    def context_words(self, cls: str) -> str:
+        """Words a how-to uses around the class's things ("plant soil water ..." for Flowerpot)."""
+        return self._context_words.get(self._require(cls), "")
+
+    def preferences(self, action_concept: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """(object classes, goal classes) the action's fillers usually belong to, from the nearest
+        class that declares a preference (empty tuples: no preference)."""
+        for cls in self._nearest_first(self._require(action_concept)):
+            if cls in self._prefs:
+                return self._prefs[cls]
+        return ((), ())
+
+    def preference_fit(self, action_concept: str, object_classes: Iterable[str | None] = (),
+                       goal_classes: Iterable[str | None] = ()) -> float:
+        """How badly the fillers miss the action's preferences: -1 for each slot with a preference
+        whose known fillers are none of a preferred class, averaged over the slots that can be
+        judged (0: nothing against it).  Only misfits count, since most actions declare no
+        preference: "bring the cup to the table" is not causing a state."""
+        scores = []
+        for preferred, fillers in zip(self.preferences(action_concept), (object_classes, goal_classes)):
+            known = [c for c in fillers if c in self._parents]
+            if preferred and known:
+                scores.append(0.0 if any(self.is_a(c, p) for c in known for p in preferred) else -1.0)
+        return sum(scores) / len(scores) if scores else 0.0
 
     def refine_action(self, action_concept: str, object_classes: Iterable[str | None] = (),
                       goal_classes: Iterable[str | None] = ()) -> str:

@@ -46,9 +46,9 @@ def test_instances_of_follows_subclasses(onto) -> None:
 
 
 def test_household_marker(onto) -> None:
-    for cls in ("DinnerPlate", "Water", "Pasta", "Refrigerator", "Stirring", "CenterOfObject", "HeatLevel"):
+    for cls in ("DinnerPlate", "Water", "Pasta", "Refrigerator", "Stirring", "CenterOfObject", "HeatLevel", "Person"):
         assert onto.is_household(cls), cls
-    for cls in ("Starbucks-CoffeeShop", "Person", "RotationMatrix3D", "City"):
+    for cls in ("Starbucks-CoffeeShop", "Organization", "RotationMatrix3D", "City"):
         assert not onto.is_household(cls), cls
 
 

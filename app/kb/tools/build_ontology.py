@@ -195,6 +195,28 @@ class Builder:
             lines.append(" ;\n    ".join(parts) + " .")
         return lines
 
+    def preference_lines(self) -> list[str]:
+        lines = []
+        for number, (action, spec) in enumerate(sorted(self.add.get("preferences", {}).items()), start=1):
+            where = f"preference of {action}"
+            parts = [f"cg:preference_{number:02d} a cg:SelectionalPreference",
+                     f"cg:preferenceOf {self.cls(action, where)}"]
+            for slot, pred in (("object", "cg:prefersObject"), ("goal", "cg:prefersGoal")):
+                if spec.get(slot):
+                    parts.append(f"{pred} " + ", ".join(self.cls(c, where) for c in spec[slot]))
+            if set(spec) - {"object", "goal"}:
+                self.errors.append(f"{where}: unknown slots {sorted(set(spec) - {'object', 'goal'})}")
+            lines.append(" ;\n    ".join(parts) + " .")
+        return lines
+
+    def context_lines(self) -> list[str]:
+        lines = []
+        for name, words in sorted(self.add.get("context_words", {}).items()):
+            if not re.fullmatch(r"[a-z_ ]+", words):
+                self.errors.append(f"context words of {name}: lower-case words only")
+            lines.append(f'{self.cls(name, "context words")} cg:contextWords "{words}" .')
+        return lines
+
     def physical_lines(self) -> list[str]:
         lines = []
         for name, (x, y, z, mass, shape) in sorted(self.add["physical"].items()):
@@ -211,6 +233,8 @@ class Builder:
             ("roles of action concepts (ordered lists)", self.role_lines()),
             ("prepositions -> relations", self.preposition_lines()),
             ("refinement of action concepts by object / goal classes", self.refinement_lines()),
+            ("selectional preferences: what actions' objects and goals usually are", self.preference_lines()),
+            ("context words: what a how-to says around each concept's things", self.context_lines()),
             ("physical properties: size in m (x, y, z), mass in kg, collision shape", self.physical_lines()),
         ]
         if self.errors:

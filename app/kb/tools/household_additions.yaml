@@ -101,7 +101,7 @@ classes:
   RemoteControl: {parents: [ElectricalDevice], label: "remote control"}
   Radio-Receiver: {parents: [ElectricalDevice], label: "radio"}
   HairDryer: {parents: [ElectricalHouseholdAppliance], label: "hair dryer"}
-  CoffeeFilter: {parents: [FoodOrDrinkPreparationDevice], label: "coffee filter"}
+  CoffeeFilter: {parents: [FoodOrDrinkPreparationDevice, Filter], label: "coffee filter"}
   Newspaper: [Paper-IBO]
   Window-Household: {parents: [PortalCovering], label: "window"}
   Key-Lock: {parents: [HandTool], label: "key"}
@@ -186,7 +186,7 @@ classes:
   Ice: [Frozen, SolidTangibleThing]
   TeaBag: {parents: [FoodIngredientOnly], label: "tea bag"}
   TeaLeaves: {parents: [FoodIngredientOnly], label: "tea leaves"}
-  CoffeeBeans: {parents: [FoodIngredientOnly], label: "coffee, ground or beans"}
+  CoffeeBeans: {parents: [FoodIngredientOnly], label: "coffee beans, ground coffee, coffee grounds, coffee powder"}
   HotChocolate: [Drink]
   Lemonade: [SoftDrink]
   Smoothie: [Drink]
@@ -363,6 +363,44 @@ classes:
   GardenTool: {parents: [HouseholdObject], label: "garden tool: sprinkler, hose, trowel"}
   Plunger: {parents: [PhysicalDevice], label: "plunger, piston (of a French press, a pump)"}
 
+  # --- coverage of unseen household text (VirtualHome descriptions, how-tos beyond the kitchen) --
+  HouseholdAgent: {parents: [HouseholdConcept], label: "person or pet of a household"}
+  DomesticPet: {parents: [EmbodiedAgent], label: "pet, domestic animal"}
+  HouseCat: {parents: [DomesticPet], label: "cat"}
+  Dog: {parents: [DomesticPet], label: "dog"}
+  Tooth: {parents: [AnimalBodyPart], label: "tooth, teeth"}
+  Hair-AnimalBodyPart: {parents: [AnimalBodyPart], label: "hair"}
+  Garage: [RoomInAConstruction]
+  ComputerKeyboard: {parents: [ElectricalDevice], label: "keyboard"}
+  ComputerMouse: {parents: [ElectricalDevice], label: "computer mouse"}
+  Battery: [ElectricalComponent]
+  Charger-Electrical: {parents: [ElectricalDevice], label: "charger"}
+  Fan-Device: {parents: [ElectricalHouseholdAppliance], label: "fan, ceiling fan"}
+  SpaceHeater: {parents: [ElectricalHouseholdAppliance, HeatingDevice], label: "heater, radiator"}
+  AirConditioner: {parents: [ElectricalHouseholdAppliance, CoolingDevice], label: "air conditioner"}
+  Thermostat: {parents: [ControlDevice], label: "thermostat"}
+  Filter: {parents: [PhysicalDevice], label: "filter"}
+  Hook: {parents: [PhysicalDevice], label: "hook, peg for hanging things"}
+  Mattress: [FurniturePiece]
+  Picture: {parents: [HouseholdObject], label: "picture, painting, photograph, poster"}
+  Decoration: {parents: [HouseholdObject], label: "decoration, ornament"}
+  Comb: [PersonalHygieneProduct]
+  Razor: [PersonalHygieneProduct]
+  Polish-Substance: {parents: [CleaningSubstance], label: "polish, wax for furniture, floors or shoes"}
+  Porch: {parents: [Location-Household], label: "porch, patio, deck"}
+  WettingSomething: {parents: [ActionOnObject], label: "wetting, moistening"}
+  PiercingSomething: {parents: [ActionOnObject], label: "piercing, poking holes"}
+  Typing: {parents: [ActionOnObject], label: "typing on a keyboard"}
+  Writing: {parents: [PurposefulAction], label: "writing"}
+  LyingDown: [VoluntaryBodyMovement]
+  Sleeping: {parents: [PurposefulAction], label: "sleeping, going to bed"}
+  Listening: [Perceiving-Voluntary]
+  Climbing: [VoluntaryBodyMovement]
+  Unfolding: [ActionOnObject]
+  ThrowingAnObject: {parents: [TransportationEvent], label: "throwing, tossing"}
+  Feeding: {parents: [ActionOnObject], label: "feeding a person or a pet"}
+  Cooler: {parents: [ContainerArtifact, CoolingDevice], label: "cooler, ice chest (no refrigerator)"}
+
 extra_parents:
   HeatingDevice: [HeatSource]
   Kettle: [HotBeveragePot]
@@ -380,10 +418,12 @@ household_roots:
                     HolderGripper, Tablet-Pellet, Garbage, Content, Vapor, IceCube, Ice,
                     Water, GaseousTangibleThing, LiquidTangibleThing, Granular, PlumbingFixture,
                     HardCopyInformationBearingObject, PortalCovering, Bathtub, Plant,
-                    AnimalBodyPart]
+                    AnimalBodyPart, MechanicalDevice]
+  HouseholdAgent: [Person, DomesticPet]
   HouseholdRegion: [SurfaceRegion-Tangible, Cavity, Line-Mark, Portion, PhysicalPartOfObject,
                     RoomInAConstruction, Place-Setting, Seat-Place, Location-Household,
-                    DiningArea, Surface-Household, Direction, WallOfAConstruction]
+                    DiningArea, Surface-Household, Direction, WallOfAConstruction,
+                    Building, LevelOfAConstruction, Stairway]
   HouseholdQuantity: [Amount-Quantity, Size, Temperature, HeatLevel, Heat, Flame, Dirtiness,
                       Taste-Preference, DeviceState, ContainerState]
   HouseholdAction: [PurposefulAction, IntrinsicStateChangeEvent, TemperatureChangingProcess,
@@ -421,6 +461,7 @@ actions:
   LiftingAnObject: {required: [objectActedOn], optional: [fromLocation]}
   PuttingDownAnObject: {required: [objectActedOn], optional: [purposeOf-Generic]}
   TransportationEvent: {required: [objectActedOn, purposeOf-Generic], optional: [fromLocation]}
+  Moving: {required: [objectActedOn], optional: [purposeOf-Generic, fromLocation]}
   PushingAnObject: {required: [objectActedOn], optional: [purposeOf-Generic]}
   PullingAnObject: {required: [objectActedOn], optional: [fromLocation, purposeOf-Generic]}
   ServingFoodOrDrink: {required: [objectActedOn], optional: [purposeOf-Generic, toLocation, deviceUsed]}
@@ -553,8 +594,9 @@ prepositions:
 
 # refinements: an action concept read from the verb becomes a more specific one when its object
 # or goal landmark is an instance of one of the listed classes ("put the dishes into the
-# dishwasher" is LoadingADishwasher).  The first matching rule wins.  exact: the rule refines only
-# its sources themselves, not their subclasses (a verb that names a narrower action keeps it).
+# dishwasher" is LoadingADishwasher, preheating an oven PreheatOven).  The first matching rule
+# wins.  exact: the rule refines only its sources themselves, not their subclasses (a verb that
+# names a narrower action keeps it).
 refinements:
   - {from: [ArrangingObjects], to: SettingATable, object_is_a: [Table-PieceOfFurniture], exact: true}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher]}
@@ -571,9 +613,110 @@ refinements:
   - {from: [CookingFood], to: BoilingFood, goal_is_a: [Water]}
   - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_is_a: [FoodOrDrinkOrIngredient, Plant, PlantPart, Soil, Dirtiness, FurniturePiece, SurfaceRegion-Tangible, Surface-Household]}
   - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container]}
-  - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion]}
+  - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion, Bread-Slice]}
   - {from: [Drying], to: DryingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
   - {from: [Cleaning, Washing], exact: true, to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
+  # a verb of cooling, freezing, melting or heating whose object is a food names the food-preparing action
+  - {from: [CoolingProcess], exact: true, to: CoolingFood, object_is_a: [FoodOrDrinkOrIngredient]}
+  - {from: [Freezing], exact: true, to: FreezingFood, object_is_a: [FoodOrDrinkOrIngredient]}
+  - {from: [Melting], exact: true, to: MeltingFood, object_is_a: [FoodOrDrinkOrIngredient]}
+  - {from: [HeatingProcess], exact: true, to: HeatingFood, object_is_a: [FoodOrDrinkOrIngredient]}
+  - {from: [Preheating], exact: true, to: PreheatOven, object_is_a: [Oven]}
+  - {from: [ThrowingAnObject], to: ThrowingSomethingAway, goal_is_a: [TrashContainer, WasteBasket, Garbage]}
+  - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel]}
+  - {from: [Cleaning, Scrubbing, Washing, ApplyingStuffToSurface], exact: true, to: TeethCleaning, object_is_a: [Tooth]}
+
+# preferences: what the objects / goal landmarks of an action usually are -- soft evidence for the
+# word-sense disambiguator ("bring the cup to the table" is carrying, "bring the water to a boil"
+# causing a state; "drink the coffee" is the beverage).  A class without an entry takes the entry
+# of its nearest superclass that has one; an empty entry ({}) stops the inheritance.
+preferences:
+  CausingToBeInACertainCondition: {goal: [HouseholdQuantity]}
+  IntrinsicStateChangeEvent: {goal: [HouseholdQuantity]}
+  ChangingDeviceState: {}
+  TemperatureChangingProcess: {}
+  StateOfMatterChangeEvent: {}
+  Dissolving: {}
+  OpeningSomething: {}
+  ClosingSomething: {}
+  TransportationEvent: {object: [HouseholdObject, HouseholdAgent],
+                        goal: [HouseholdObject, HouseholdRegion, HouseholdAgent, HeatLevel, Heat]}
+  Translation-LocationChange: {goal: [HouseholdRegion, HouseholdObject, HouseholdAgent]}
+  DrinkingEvent: {object: [Drink, LiquidTangibleThing, FluidTangibleThing]}
+  EatingEvent: {object: [FoodOrDrinkOrIngredient, Meal]}
+  FluidFlow-Translation: {object: [FluidTangibleThing, FoodOrDrinkOrIngredient, Granular, Content, Portion]}
+  FillingProcess: {}
+  Spraying: {}
+  Watering: {object: [Plant, PlantPart, Soil, Garden, Flowerpot]}
+  Fertilizing: {object: [Plant, PlantPart, Soil, Garden, Flowerpot]}
+  Feeding: {object: [HouseholdAgent, Plant]}
+  Folding: {object: [TextileArtifact, TableCovering, HardCopyInformationBearingObject, WrappingMaterial,
+                     Napkin, PaperTowel, FoodOrDrinkOrIngredient, FurniturePiece, Bag, PackagingContainerProduct]}
+  Mixing: {object: [FoodOrDrinkOrIngredient, FluidTangibleThing, Granular, Content, Portion, CleaningSubstance]}
+  Repotting: {object: [Plant, PlantPart, Flowerpot, Soil]}
+  Planting: {object: [Plant, PlantPart, Flowerpot, Soil, Garden]}
+  ControllingAPhysicalDevice: {object: [PhysicalDevice, MechanicalDevice, HeatSource, Heat, HeatLevel,
+                                        DeviceState, Water, LightFixture]}
+  PreparingFoodOrDrink: {object: [FoodOrDrinkOrIngredient, Content, Portion, Dough]}
+  VoluntaryBodyMovement: {goal: [HouseholdObject, HouseholdRegion]}
+
+# context_words: words a how-to uses around the concept's things (what they hold, what is done
+# with them, where they are) -- part of a noun sense's signature, so the instruction's and the
+# how-to's other words choose between senses with different concepts (a pot with soil and a plant
+# is a flowerpot, one on the stove a cooking pot).  Inherited by nothing: each concept its own.
+context_words:
+  Flowerpot: "plant houseplant soil potting water watering root repot seedling garden flower windowsill drainage saucer grow"
+  Soil: "plant houseplant pot potting root seed seedling garden dig water watering compost fertilizer grow"
+  Plant: "pot soil water watering leaf leaves root grow sun windowsill garden fertilizer prune"
+  Flower-PlantPart: "stem petal vase bloom pick plant"
+  CounterTop: "kitchen wipe clean spray surface sink crumbs cutting board chop sponge cloth spill"
+  Sideboard: "dining room china cabinet drawers shelves sideboard"
+  StoveTopCookingPot: "stove burner boil boiling simmer cook pasta soup stew water heat lid stir drain noodles"
+  HotBeveragePot: "tea coffee brew steep kettle pour cup mug hot serve"
+  Toilet: "bathroom flush seat toilet_paper lid bowl brush restroom"
+  Stool-Seat: "sit chair counter bar seat"
+  Can-Container: "open opener lid tin soup beans drink soda recycle label"
+  Dirtiness: "clean wipe wash scrub stain mess spill dust sponge cloth dirty remove rinse"
+  CoffeeBeans: "ground grind grinder scoop measure tablespoon spoonful filter press carafe beans grounds coarse fine bag"
+  Coffee-Beverage: "drink sip mug cup pour brew brewed hot serve milk sugar cream steep stir"
+  Tea-Beverage: "drink sip cup mug pour hot serve milk sugar honey lemon steep stir"
+  TeaLeaves: "loose leaves infuser strainer steep teaspoon measure bag teapot"
+  Bowl-Generic: "mix mixing whisk beat crack combine stir batter dough egg flour sugar ingredients knead"
+  Bowl-Eating: "eat serve cereal soup oatmeal breakfast spoon dinner table milk dish wash"
+  HotChocolate: "drink mug cup milk hot pour sip"
+  Cocoa-ThePowder: "powder tablespoon teaspoon measure sift flour bake cake unsweetened"
+  Chocolate: "bar chip melt chop piece eat candy dark milk"
+  BreakfastCereal: "bowl milk breakfast spoon box pour eat"
+  CerealFood: "grain flour wheat oat harvest cook"
+  Garlic: "clove peel mince crush chop onion press"
+  Spice: "ground pinch teaspoon season sprinkle jar spice"
+  Pepper-Ground: "salt season sprinkle pinch grind shaker ground black"
+  Pepper-Vegetable: "chop slice dice seed stem red green bell vegetable onion"
+  EatingVessel: "plate wash dry rinse cupboard table serve stack dishwasher"
+  Food-ReadyToEat: "recipe serve cook prepare meal dinner taste"
+  Floor-Room: "sweep mop vacuum clean tile carpet kitchen room"
+  LevelOfAConstruction: "stairs upstairs downstairs building elevator"
+  Food: "eat leftover leftovers scrape plate throw fridge wrap cook solid"
+  FoodOrDrinkOrIngredient: "ingredient nutrient"
+  Ice: "cube tray freezer glass drink cold"
+  Topping-Food: "cake frosting spread icing decorate cupcake"
+  Line-Mark: "mark fill draw measure level"
+  PowerCord: "plug outlet electric cable unplug charge"
+  CowsMilk-Product: "pour glass carton fridge cereal coffee tea drink"
+  Herb-Food: "leaves chop fresh garnish tea sprig"
+  Candy: "eat sweet chew wrapper"
+  Notebook: "write pen pencil page paper"
+  Computer: "laptop keyboard mouse screen type internet email turn_on"
+  Paper-IBO: "sheet write fold cut towel print"
+  Newspaper: "read news page morning"
+  PieceOfFood: "cut chop bite small chunk"
+  Bread-Slice: "bread toast butter sandwich toaster"
+  VideoScreen: "computer television watch display monitor"
+  Sieve: "flour sift strain drain pasta"
+  TopSide: "surface lid upper"
+  ContainerLid: "jar bottle pot close open screw twist"
+  Egg-Foodstuff: "crack whisk beat yolk white shell fry boil scramble"
+  FoodIngredientOnly: "separate yolk white egg whisk beat"
 
 # physical: real-world extent (x = length, y = width, z = height, metres; a cylinder's x and y are
 # its diameter), mass in kg and the collision shape the projection builds.  Classes without an

@@ -1,0 +1,260 @@
+"""Reading a step sentence by sentence and clause by clause, where the small spaCy model fails.
+
+``parse.py`` turns one parsed sentence into instructions; this module decides what text is parsed
+as a sentence, and parses it again when the first parse missed the command:
+
+* an imperative the tagger took for a noun or adjective ("Place/NN utensils/VBZ on table",
+  "Boil/NNP water on stove") is parsed again behind "Please", which the model has seen before
+  countless imperatives ("Please place utensils on table": place/VB); so is a command behind a
+  leading clause ("When the cycle is done, remove ...");
+* a run of commands the parser folded into one noun phrase ("walk to the fridge, open the door";
+  "put it in the pan and cook") is cut where a new command starts, and each piece parsed alone;
+* a heading label ("Step 2:", "Barbecue marinade:") is no part of the command behind it, and a
+  question ("Why not add some honey?") gives no command;
+* parentheticals are parsed on their own and attached where they belong (an amount "(480 ml)" to
+  its instruction, an aside "(then plug it in)" as an instruction of its own).
+
+Character offsets: every piece parsed alone is a :class:`spacy.tokens.Doc` of its own; an
+instruction's ``delta`` maps its document's offsets to the step's text (offset = idx + delta).
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from spacy.tokens import Doc, Span, Token
+
+from app.importer import quantity as Q
+from app.importer import syntax as S
+from app.importer.verbs import NARRATORS
+from app.importer.prepare import prepare_doc
+
+if TYPE_CHECKING:
+    from app.importer.parse import SemanticParser, StepParse, _Instr
+    from app.importer.types import Obj
+
+MAX_STEP_CHARS = 5000
+PROMPT = "Please "      # an imperative cue the tagger knows: "Please place/VB utensils on the table"
+_MODAL_CUE = "You should "   # a verb reading after a modal: "You should flush/VB"
+_CONNECTORS = {",", ";", "and", "then", "&"}
+_OPENERS = ("ADV", "PUNCT", "CCONJ", "INTJ", "SPACE")
+_CLAUSES = {"advcl", "xcomp", "ccomp", "relcl", "acl", "pcomp", "csubj"}
+
+
+def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> StepParse:
+    from app.importer.parse import StepParse
+
+    text = text[:MAX_STEP_CHARS]    # a "step" longer than this is page text, not a command
+    # temperatures ("to 400 degrees F (200 degrees C)") derail the parse: read them off the text,
+    # blank them out (offsets stay) and give them to the instruction they follow
+    text, temperatures = Q.blank_temperatures(text)
+    main, asides, removed = S.split_parentheticals(text)
+    built: list[_Instr] = []
+    ante = antecedent
+    doc = prepare_doc(parser.nlp, parser.lex, main)
+    label = heading_label(doc, parser.lex)
+    sentences = list(doc.sents) if label is None else _piece_sents(parser, main[label:])
+    for sent in sentences:
+        ante = _clause(parser, sent, 0 if label is None else label, built, ante)
+    for offset, aside in asides:
+        ante = _aside(parser, aside, offset, built, ante)
+    built.sort(key=lambda b: b.offset)
+    for offset, amount in temperatures:
+        host = [b for b in built if S.original_offset(b.offset, removed) < offset]
+        if host:
+            host[-1].quantities.append(amount)
+    return StepParse(tuple(b.freeze() for b in built), ante)
+
+
+def _piece_sents(parser: SemanticParser, text: str, prompt: bool = False) -> list[Span]:
+    return list(prepare_doc(parser.nlp, parser.lex, text, lowercase_initial=not prompt).sents)
+
+
+def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr], ante: Obj | None,
+            split: bool = True) -> Obj | None:
+    """The instructions of one sentence, cut into commands or parsed again where the parse failed."""
+    if sent.text.rstrip().endswith("?"):
+        return ante     # "Why not add a little honey?": a question suggests, it does not command
+    first = next((t for t in sent if t.pos_ not in _OPENERS), None)
+    if first is not None and first.lower_ in NARRATORS and first.dep_ in ("nsubj", "nsubjpass"):
+        return ante     # "I walk to the bedroom, then find the computer": a narrative, every verb is told
+    starts = command_starts(sent, parser) if split else []
+    if starts:
+        pieces = _pieces(sent, starts)
+        per_piece = []
+        for start, end in pieces:
+            n = len(built)
+            for s in _piece_sents(parser, sent.doc.text[start:end]):
+                ante = _clause(parser, s, delta + start, built, ante, split=False)
+            per_piece.append(built[n:])
+        _share_raised_objects(sent.doc, pieces, per_piece)
+        return ante
+    trial = list(built)
+    found = _parse(parser, sent, delta, trial, ante)
+    verb = initial_verb(sent, parser.lex)
+    if verb is None or any(b.verb.doc is sent.doc and b.verb.i == verb.i for b in trial[len(built):]):
+        built[:] = trial
+        return found
+    # the command the sentence opens with was missed: parse it again behind the imperative cue
+    rest = sent.doc.text[verb.idx:sent.end_char]
+    retry = list(built)
+    # "When the grill is hot, lay the fillets on it": what the leading clause names stays in view
+    again = parser.objects.mentioned(sent.doc[sent.start:verb.i]) or ante
+    rdelta = delta + verb.idx - len(PROMPT)
+    for s in _piece_sents(parser, PROMPT + rest[0].lower() + rest[1:], prompt=True):
+        again = _parse(parser, s, rdelta, retry, again)
+    head = next((b for b in retry[len(built):] if b.verb.idx == len(PROMPT)), None)
+    # a bare command from a longer sentence is a statement the cue bent ("Drain cleaners can damage pipes")
+    if head is not None and (head.objects or head.preps or head.time or all(
+            t.pos_ in ("ADV", "PUNCT", "SPACE") for t in head.verb.doc[head.verb.i + 1:])):
+        built[:] = retry
+        return again
+    built[:] = trial
+    return found
+
+
+def _parse(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr], ante: Obj | None) -> Obj | None:
+    n = len(built)
+    ante = parser.sentence(sent, built, ante)
+    for b in built[n:]:
+        b.offset += delta
+        b.delta = delta
+    return ante
+
+
+def initial_verb(sent: Span, lex) -> Token | None:
+    """The word the sentence's command should be headed by: its first word when that is a verb in
+    its base form ("Boil water ..."), or the first word behind a leading clause ("When the water
+    boils, add ..."; "Using a fork, whisk ...")."""
+    content = [t for t in sent if t.pos_ not in _OPENERS and not t.is_space]
+    if not content:
+        return None
+    first = content[0]
+    if first.is_alpha and first.pos_ != "AUX" and lex.is_base_verb(first.lower_):
+        return first
+    if first.lower_ in S.CONDITION_MARKS or first.pos_ in ("SCONJ", "ADP") or first.tag_ == "VBG":
+        comma = next((t for t in sent if t.text == "," and t.i > first.i), None)
+        after = next((t for t in sent if comma is not None and t.i > comma.i and t.pos_ not in _OPENERS), None)
+        if after is not None and after.is_alpha and after.pos_ != "AUX" and lex.is_base_verb(after.lower_):
+            return after
+    return None
+
+
+def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
+    """Words where a command of its own starts that the parser folded into the phrase before it:
+    behind a comma or "and", a base-form verb the tagger did not take for a verb, which the model
+    does tag as the verb of "Please <the rest>" ("..., open the door"; "... and cook").  Behind
+    "then", which hardly ever comes before a noun, or right before a phrase of its own ("... and
+    season with salt"), it is enough that the model reads it as a verb after a modal ("You should
+    <the rest>": "..., then flush")."""
+    out = []
+    doc = sent.doc
+    for t in sent:
+        if t.i == sent.start or not t.is_alpha or not parser.lex.is_base_verb(t.lower_):
+            continue
+        j = t.i - 1
+        while j >= sent.start and doc[j].lower_ in _CONNECTORS:
+            j -= 1
+        if j == t.i - 1 or j < sent.start:
+            continue
+        then = any(doc[k].lower_ == "then" for k in range(j + 1, t.i))
+        nxt = doc[t.i + 1] if t.i + 1 < sent.end else None
+        if t.pos_ not in ("NOUN", "PROPN", "X", "INTJ") and not (t.pos_ == "ADJ" and (
+                then or not parser.lex.has_adjective(t.lower_) or nxt is not None and (nxt.pos_ in ("DET", "PRON") or nxt.like_num))):
+            continue    # a content word mistaken; a real adjective only before its object ("clean the pan")
+        objected = nxt is not None and (nxt.pos_ in ("DET", "PRON") or nxt.tag_ == "PRP$")   # "and toast it": no noun
+        if not objected and _like_its_partner(t, parser.lex) or (t.dep_ == "conj" and t.head.tag_ in ("JJ", "VBN", "VBG")):
+            continue    # "with salt and pepper", "browned and tender": coordinated words of one kind
+        if any(a.pos_ in ("VERB", "AUX") and a.dep_ in _CLAUSES for a in t.ancestors):
+            continue    # "... to loosen up the grime and grease": inside a clause of its own
+        # behind "then", or right before a phrase ("and season with salt"), the modal cue may decide
+        cues = [PROMPT] + ([_MODAL_CUE] if then or nxt is not None and nxt.pos_ == "ADP" else [])
+        if any(_read_as_verb(parser, cue, t, sent) for cue in cues):
+            out.append(t)
+    return out
+
+
+def _read_as_verb(parser: SemanticParser, cue: str, t: Token, sent: Span) -> bool:
+    probe = parser.nlp(cue + sent.doc.text[t.idx:sent.end_char])
+    k = len(cue.split())
+    return len(probe) > k and probe[k].lower_ == t.lower_ and probe[k].tag_ == "VB" and probe[k].dep_ == "ROOT"
+
+
+def _like_its_partner(tok: Token, lex) -> bool:
+    partner = tok.head if tok.dep_ == "conj" else None
+    return partner is not None and partner.pos_ in ("NOUN", "PROPN") and lex.same_kind(tok, partner)
+
+
+def _pieces(sent: Span, starts: list[Token]) -> list[tuple[int, int]]:
+    """Character spans of the commands: up to the connector before each start, then from it."""
+    doc = sent.doc
+    bounds = [sent.start_char]
+    ends = []
+    for t in starts:
+        j = t.i - 1
+        while doc[j].lower_ in _CONNECTORS:
+            j -= 1
+        ends.append(doc[j].idx + len(doc[j].text))
+        bounds.append(t.idx)
+    ends.append(sent.end_char)
+    return list(zip(bounds, ends))
+
+
+def _share_raised_objects(doc: Doc, pieces: list[tuple[int, int]], found: list[list[_Instr]]) -> None:
+    """"Peel and slice the carrots" cut into "Peel" and "slice the carrots": a lone verb joined by a
+    bare "and" to the next command shares its objects."""
+    for k in range(len(pieces) - 1):
+        between = doc.text[pieces[k][1]:pieces[k + 1][0]].strip().lower()
+        alone, nxt = found[k], found[k + 1]
+        if between == "and" and len(alone) == 1 and not (alone[0].objects or alone[0].preps) and nxt and nxt[0].objects \
+                and " " not in doc.text[pieces[k][0]:pieces[k][1]].strip():
+            alone[0].objects = [replace(o, quantity=None) for o in nxt[0].objects]
+
+
+def heading_label(doc: Doc, lex) -> int | None:
+    """The end of a label before a colon that heads a command ("Step 2: Add ...", "Barbecue
+    marinade: mix ..."): a few words with no article, pronoun or preposition, which is a noun
+    phrase or no command itself ("Stir constantly: ..." is a command and stays)."""
+    colon = next((t for t in doc[:6] if t.text == ":"), None)
+    if colon is None or colon.i == 0:
+        return None
+    label = [t for t in doc[:colon.i] if not t.is_space]
+    after = next((t for t in doc[colon.i + 1:] if not t.is_space and not t.is_punct), None)
+    if after is None or not label or not lex.is_base_verb(after.lower_) or len(label) > 4:
+        return None
+    if any(t.pos_ in ("DET", "PRON", "ADP", "AUX", "SCONJ") or not (t.is_alpha or t.like_num) for t in label):
+        return None
+    if lex.is_base_verb(label[0].lower_) and label[-1].pos_ not in ("NOUN", "PROPN", "NUM"):
+        return None
+    return colon.idx + 1
+
+
+def _aside(parser: SemanticParser, text: str, offset: int, built: list[_Instr], ante: Obj | None) -> Obj | None:
+    """Attach "(480 ml)", "(up to the marked line)" or "(then plug it in)" where it belongs."""
+    before = [b for b in built if b.offset < offset]
+    host = before[-1] if before else None
+    aside = prepare_doc(parser.nlp, parser.lex, text)
+    if parser.lex.discourse_marker(aside.text):
+        return ante
+    new: list[_Instr] = []
+    for sent in aside.sents:
+        ante = parser.sentence(sent, new, host.objects[0] if host and host.objects and not new else ante,
+                               repair=False)
+    if new:
+        for b in new:
+            b.offset = offset + b.offset
+        built.extend(new)
+        return ante
+    if host is None:
+        return ante
+    hdoc = host.verb.doc
+    prev = next((t for t in reversed(hdoc) if t.idx + host.delta + len(t.text) <= offset), None)
+    root = aside[:].root
+    if prev is not None and prev.i in host.quantity_tokens:
+        amount = Q.glued(root) or (Q.unit_of(root) and Q.count_of(root)
+                                   and Q.quant(*Q.count_of(root), Q.unit_of(root).name))
+        if amount:
+            host.quantities.append(amount)
+    elif root.pos_ == "ADP":
+        parser.add_prep(host, root, ante)
+    return ante

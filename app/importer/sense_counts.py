@@ -1,0 +1,119 @@
+"""What annotated how-tos teach the word-sense disambiguator (``data/sense_counts.json``).
+
+From each gold instruction (``eval/GOLD_FORMAT.md``) :func:`train` counts
+
+* ``verb``: lemma -> synset -> n; ``verb_prep``: lemma -> preposition -> synset -> n; and
+  ``verb_prep_kind``, the same with the *kind* of the landmark added to the preposition
+  (``to:HouseholdQuantity`` for "bring to a boil", ``to:HouseholdObject`` for "bring to the
+  table"): the paper ties a verb's sense to its prepositions, the landmark says which use it is;
+* ``noun``: lemma -> synset -> the number of how-tos that use the lemma in that sense (one sense
+  per discourse: the pot of step 2 and of step 5 is one observation, not two), and
+  ``noun_context``: lemma -> synset -> word -> n, the other content words (no stopwords) of the
+  step and the how-to's name around each annotated noun (the learned part of a sense's signature,
+  ``sense_context.py``).
+"""
+from __future__ import annotations
+
+import json
+import re
+from collections import defaultdict
+from pathlib import Path
+from typing import Callable, Iterable, Mapping
+
+COUNTS_PATH = Path(__file__).with_name("data") / "sense_counts.json"
+KINDS = ("HouseholdQuantity", "HouseholdAgent", "HouseholdRegion", "HouseholdObject", "HouseholdAction")
+_WORD = re.compile(r"[a-z]+")
+
+
+def concept_kind(ontology, concept: str | None) -> str:
+    """The household marker a concept falls under (a setting, a person, a place, a thing ...)."""
+    if concept is not None and ontology.has_class(concept):
+        for kind in KINDS:
+            if ontology.is_a(concept, kind):
+                return kind
+    return "Other"
+
+
+def prep_key(prep: str, kind: str | None) -> str:
+    return f"{prep}:{kind}" if prep and kind else prep
+
+
+class SenseCounts:
+    """Counts learned from annotated instructions (see the module doc)."""
+
+    def __init__(self, data: Mapping | None = None) -> None:
+        data = data or {}
+        self.noun: dict[str, dict[str, int]] = defaultdict(dict, data.get("noun", {}))
+        self.verb: dict[str, dict[str, int]] = defaultdict(dict, data.get("verb", {}))
+        self.verb_prep: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_prep", {}))
+        self.verb_prep_kind: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_prep_kind", {}))
+        self.noun_context: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("noun_context", {}))
+
+    @classmethod
+    def load(cls, path: Path = COUNTS_PATH) -> "SenseCounts":
+        if not path.is_file():
+            return cls()
+        return cls(json.loads(path.read_text(encoding="utf-8")))
+
+    def save(self, path: Path = COUNTS_PATH) -> None:
+        data = {"noun": self.noun, "verb": self.verb, "verb_prep": self.verb_prep,
+                "verb_prep_kind": self.verb_prep_kind, "noun_context": self.noun_context}
+        path.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+
+    def add(self, table: dict, lemma: str, synset: str, n: int = 1) -> None:
+        row = table.setdefault(lemma, {})
+        row[synset] = row.get(synset, 0) + n
+
+    def share(self, table: dict, lemma: str, synset: str) -> float:
+        """The synset's share of the lemma's annotations (0 for a lemma never annotated)."""
+        row = table.get(lemma) or {}
+        total = sum(row.values())
+        return row.get(synset, 0) / total if total else 0.0
+
+
+def default_kind() -> Callable[[str | None], str]:
+    """synset -> landmark kind with the shipped knowledge base."""
+    from app.kb.mapping import load_mapping
+    from app.kb.ontology import load_ontology
+    from app.kb.wordnet import get_wordnet
+
+    wordnet, ontology, mapping = get_wordnet(), load_ontology(), load_mapping()
+
+    def kind(synset: str | None) -> str:
+        return concept_kind(ontology, mapping.concept_for_synset(synset, wordnet=wordnet) if synset else None)
+
+    return kind
+
+
+def train(gold_records: Iterable[Mapping], counts: SenseCounts | None = None,
+          kind: Callable[[str | None], str] | None = None) -> SenseCounts:
+    """Count the annotated senses of gold records; ``kind`` (synset -> landmark kind, default:
+    :func:`default_kind`) types the preposition keys of ``verb_prep_kind``."""
+    from app.importer.sense_context import stopwords
+
+    counts = counts or SenseCounts()
+    kind = kind or default_kind()
+    stop = stopwords()
+    seen_in: set[tuple[str, str, str]] = set()
+    for record in gold_records:
+        text = f"{record.get('howto', '')} {record.get('text', '')}".lower().replace("_", " ")
+        words = {w for w in _WORD.findall(text) if len(w) > 2} - stop
+        for ins in record.get("instructions", []):
+            verb = ins["verb"]
+            if verb.get("synset"):
+                counts.add(counts.verb, verb["lemma"], verb["synset"])
+                for p in ins.get("preps", []) or [{"prep": "", "objects": []}]:
+                    landmark = p["objects"][0].get("synset") if p.get("objects") else None
+                    for table, key in ((counts.verb_prep, p["prep"]),
+                                       (counts.verb_prep_kind, prep_key(p["prep"], kind(landmark)))):
+                        counts.add(table.setdefault(verb["lemma"], {}), key, verb["synset"])
+            nouns = list(ins.get("objects", [])) + [o for p in ins.get("preps", []) for o in p["objects"]]
+            for o in nouns:
+                if o.get("synset"):
+                    if (record.get("howto", ""), o["lemma"], o["synset"]) not in seen_in:
+                        seen_in.add((record.get("howto", ""), o["lemma"], o["synset"]))
+                        counts.add(counts.noun, o["lemma"], o["synset"])
+                    seen = counts.noun_context.setdefault(o["lemma"], {}).setdefault(o["synset"], {})
+                    for w in words - set(o["lemma"].split("_")):
+                        seen[w] = seen.get(w, 0) + 1
+    return counts

@@ -1,0 +1,121 @@
+"""Which words of a parsed sentence are its imperative verbs (paper 001, sec. 3.1).
+
+The small spaCy model mis-tags imperatives: a sentence-initial verb tagged PROPN/ADJ/NOUN is taken
+as the verb when WordNet knows it as a verb in its base form ("open/ADJ dishwasher/ROOT"), and so is
+one coordinated behind a noun.  A verb with a subject or a modal is no command, nor is one listed
+behind a narrator's verb ("I sit down, get the remote"); control verbs hand over to the verb they
+govern ("try to use", "remember to turn off"), and "make sure the pan is hot" has none.
+"""
+from __future__ import annotations
+
+from spacy.tokens import Span, Token
+
+from app.importer import syntax as S
+from app.importer.lexicon import Lexicon
+
+_SUBJECTS = {"nsubj", "nsubjpass", "csubj", "csubjpass", "expl"}
+NARRATORS = {"i", "we", "you", "he", "she", "they"}
+_MODALS = {"to", "can", "could", "should", "will", "would", "may", "might", "must", "shall"}
+_CONTROL_VERBS = {"try", "remember", "forget", "continue", "start", "begin", "proceed", "attempt", "keep"}
+
+
+class VerbFinder:
+    """The imperative verbs of a sentence, each with whether the tagger missed it (``repaired``)."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lex = lexicon
+
+    def repair(self, sent: Span) -> tuple[Token, Token | None, bool]:
+        """The sentence's verb: the root, or a sentence-initial verb the tagger missed (then also
+        the noun it was taken to modify, which is its object: "open/ADJ dishwasher/ROOT")."""
+        root = sent.root
+        if root.pos_ not in ("VERB", "AUX") and self.lex.is_base_verb(root.lower_) and any(c.dep_ == "dobj" for c in root.children):
+            return root, None, True     # "once it boils, lower/JJR the eggs ...": only a verb takes an object
+        first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")), None)
+        if first is None or first.pos_ == "AUX" or not self.lex.is_base_verb(first.lower_):
+            return sent.root, None, False
+        if first.dep_ == "ROOT":
+            return first, None, first.pos_ != "VERB"
+        if first.head.dep_ == "ROOT" and first.dep_ in ("amod", "compound", "nmod", "punct", "dep") \
+                and first.head.pos_ in ("NOUN", "PROPN") and first.i < first.head.i:
+            return first, first.head, True
+        return sent.root, None, False
+
+    @staticmethod
+    def _controlled(verb: Token) -> Token | None:
+        """"Try to use fresh vegetables", "remember to turn off the stove", "be sure to wash": the
+        instruction is the verb the control verb governs; "make sure the pan is hot" has none."""
+        def to_verb(head: Token) -> Token | None:     # "try to stir", "keep stirring"
+            return next((c for c in head.children if c.dep_ == "xcomp" and c.pos_ == "VERB"
+                         and (c.tag_ == "VBG" or any(a.dep_ == "aux" and a.lower_ == "to" for a in c.children))), None)
+
+        lemma = verb.lemma_.lower()
+        sure = next((c for c in verb.children if c.lower_ in ("sure", "certain")
+                     and c.dep_ in ("acomp", "ccomp", "oprd", "advmod")), None)
+        if lemma in ("make", "be") and sure is not None:
+            return to_verb(sure) or to_verb(verb)
+        if lemma not in _CONTROL_VERBS or any(c.dep_ == "dobj" for c in verb.children):
+            return verb
+        return to_verb(verb) or verb
+
+    def find(self, start: Token, start_repaired: bool):
+        """The root verb and the verbs coordinated with it ("take the cup and put it ...")."""
+        seen: set[int] = set()
+        queue = [(start, start_repaired)]
+        while queue:
+            tok, repaired = queue.pop(0)
+            if tok.i in seen:
+                continue
+            seen.add(tok.i)
+            governed = self._controlled(tok) if self._is_imperative(tok, repaired, allow_be=True) else tok
+            if governed is None:        # "make sure the pan is hot": a check to keep in mind, no action
+                continue
+            if governed.i != tok.i:
+                tok, repaired = governed, False
+                seen.add(tok.i)
+            imperative = self._is_imperative(tok, repaired)
+            if imperative:
+                yield tok, repaired
+            nodes = [tok] + ([tok.head] if repaired and tok.head.i != tok.i else [])
+            # "I sit down on the couch, get the remote, ...", "the oil will coat the pan, help it ...":
+            # verbs listed behind one told by a person or under a modal share its subject; they are
+            # the narrative's or the statement's, not commands
+            subjects = [c for c in tok.children if c.dep_ in _SUBJECTS]
+            narrated = not imperative and any(c.lower_ in NARRATORS for c in subjects) or bool(subjects) and any(
+                c.dep_ == "aux" and c.tag_ == "MD" for c in tok.children)
+            for node in nodes:
+                for child in node.children:
+                    # a clause of its own starts behind a comma, a conjunction or "then" ("a quarter turn/VB": none)
+                    if child.dep_ in ("dep", "parataxis") and S.new_clause(child) and not narrated \
+                            or (child.dep_ == "conj" and (imperative or not narrated and S.comma_splice(child))) \
+                            or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
+                            or (imperative and S.leading_command(child)):
+                        queue.extend(self._verb_like(child))
+                    elif child.dep_ == "advmod" and imperative:
+                        queue.extend(self._verb_like(child)[1:] if child.pos_ == "VERB" else self._verb_like(child))
+            if imperative:
+                # a verb the parser coordinated with a noun of this phrase: "slice in half, quarters, or leave"
+                queue.extend((d, False) for d in tok.subtree if d.dep_ == "conj" and d.pos_ == "VERB"
+                             and d.head.pos_ in ("NOUN", "PROPN") and not S.inside_clause(d.head, tok)
+                             and not self.lex.same_kind(d, d.head))     # "glass and mirror/VBP cleaner"
+
+    def _verb_like(self, tok: Token) -> list[tuple[Token, bool]]:
+        if tok.pos_ in ("VERB", "AUX"):
+            return [(tok, False)]
+        if self.lex.is_base_verb(tok.lower_) and any(c.dep_ == "dobj" for c in tok.children):
+            return [(tok, True)]    # "unplug the toaster and empty/ADJ the tray": only a verb takes an object
+        # a verb coordinated behind a noun or adverb the parser hung on the verb
+        # ("slice in half, quarters, or leave whole"; "remove the pot immediately and pour ...")
+        return [(c, False) for c in tok.children if c.dep_ == "conj" and c.pos_ == "VERB"]
+
+    def _is_imperative(self, tok: Token, repaired: bool, allow_be: bool = False) -> bool:
+        if (tok.lemma_.lower() == "be" and not allow_be) or any(c.dep_ in _SUBJECTS and not S.comma_before(c, tok)
+                                                                  for c in tok.children):
+            return False
+        modals = _MODALS - {"to"} if tok.dep_ == "xcomp" else _MODALS    # "try to use ..." was chosen above
+        if any(c.dep_ in ("aux", "auxpass") and c.lower_ in modals for c in tok.children):
+            return False
+        # "put", "cut", "spread": past forms spelled like the base form are read as imperatives, and
+        # so is a sentence-initial base form the tagger took for a past ("Lay" as the past of "lie")
+        return repaired or tok.tag_ in ("VB", "VBP") or (allow_be and tok.tag_ == "VB") or (tok.tag_ in ("VBD", "VBN") and (
+            tok.lower_ == tok.lemma_.lower() or (S.clause_initial(tok) and self.lex.is_base_verb(tok.lower_))))

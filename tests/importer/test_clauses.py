@@ -1,0 +1,132 @@
+"""Which text is parsed as a command (``clauses.py``) and the structure of gapped, noun-attached and
+small-clause phrases, on real spaCy parses and real WordNet.
+
+The sentences are written for these tests (none is from a gold file)."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.service import get_importer
+
+
+@pytest.fixture(scope="module")
+def parse():
+    parser = get_importer().parser
+    return lambda text: parser.parse_step(text).instructions
+
+
+def _core(ins):
+    return (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects),
+            frozenset((p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps))
+
+
+def _cores(instructions):
+    return [_core(i) for i in instructions]
+
+
+# --- parsed again behind an imperative cue, or cut into commands --------------------------------
+
+@pytest.mark.parametrize("text, expected", [
+    ("Place spoons on tray.", [("place", ("spoon",), frozenset({("on", ("tray",))}))]),
+    ("Boil water on stove, then add rice.", [("boil", ("water",), frozenset({("on", ("stove",))})),
+                                             ("add", ("rice",), frozenset())]),
+])
+def test_a_determinerless_command_the_tagger_read_as_a_noun_is_parsed_again(parse, text, expected):
+    assert _cores(parse(text)) == expected
+
+
+def test_a_command_behind_a_leading_clause_is_parsed_again_and_keeps_its_antecedent(parse):
+    (ins,) = parse("When the grill is hot, lay your seasoned fillets on it diagonally.")
+    assert _core(ins) == ("lay", ("fillet",), frozenset({("on", ("grill",))}))
+    assert ins.preps[0].objects[0].coref
+
+
+@pytest.mark.parametrize("text, verbs", [
+    ("Skim the foam from the broth with a ladle and discard.", ["skim", "discard"]),
+    ("Put carrots and water in a pot and cook", ["put", "cook"]),
+])
+def test_a_verb_the_parser_coordinated_with_a_noun_starts_a_command(parse, text, verbs):
+    found = parse(text)
+    assert [i.verb.lemma for i in found] == verbs
+    assert all(len(p.objects) == 1 for i in found for p in i.preps)    # "discard", "cook" are no landmarks
+
+
+@pytest.mark.parametrize("text, landmarks", [
+    ("Season the fish with salt and pepper.", {("with", ("salt", "pepper"))}),
+    ("Let the grill sit for 10 minutes to loosen up grime and grease.", set()),
+])
+def test_coordinated_nouns_of_one_kind_and_words_inside_a_clause_start_no_command(parse, text, landmarks):
+    (ins,) = parse(text)
+    assert set(_core(ins)[2]) == landmarks
+
+
+@pytest.mark.parametrize("text", ["Why not add a little honey?", "Step 4",
+                                  "I sit on the sofa, grab the remote and switch on the TV.",
+                                  "We open the cupboard, take out a bowl and fill it with cereal.",
+                                  "The oil will coat the pan, help it heat evenly, and keep food from sticking."])
+def test_questions_headings_and_narratives_give_no_command(parse, text):
+    assert parse(text) == ()
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Step 3: Rinse the glasses.", ("rinse", ("glass",), frozenset())),
+    ("Tomato marinade: mix the oil and the vinegar.", ("mix", ("oil", "vinegar"), frozenset())),
+])
+def test_a_heading_label_before_a_colon_is_no_part_of_the_command(parse, text, expected):
+    assert _cores(parse(text)) == [expected]
+
+
+def test_a_command_spliced_to_a_statement_by_a_comma_is_a_command(parse):
+    (ins,) = parse("The pan is hot, add the butter.")
+    assert _core(ins) == ("add", ("butter",), frozenset())
+
+
+# --- structure of the verb phrase --------------------------------------------------------------
+
+@pytest.mark.parametrize("text, expected", [
+    ("Put the mugs on the top shelf and the bowls on the bottom shelf.",
+     [("put", ("mug",), frozenset({("on", ("shelf",))})), ("put", ("bowl",), frozenset({("on", ("shelf",))}))]),
+    ("Put the spoons in the drawer and the pans in the cupboard.",
+     [("put", ("spoon",), frozenset({("in", ("drawer",))})), ("put", ("pan",), frozenset({("in", ("cupboard",))}))]),
+    ("Dry the glasses with a towel and the plates with a cloth.",
+     [("dry", ("glass",), frozenset({("with", ("towel",))})), ("dry", ("plate",), frozenset({("with", ("cloth",))}))]),
+    ("Set the cup to the right of the plate and the napkin to the left of the plate.",
+     [("set", ("cup",), frozenset({("to_the_right_of", ("plate",))})),
+      ("set", ("napkin",), frozenset({("to_the_left_of", ("plate",))}))]),
+])
+def test_a_gapped_clause_is_a_second_instruction_with_the_same_verb(parse, text, expected):
+    assert _cores(parse(text)) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Put the mugs and the bowls on the shelf.", [("put", ("mug", "bowl"), frozenset({("on", ("shelf",))}))]),
+    ("Wash the cups with soap and water in the sink.", [("wash", ("cup",), frozenset({("with", ("soap", "water"))}))]),
+])
+def test_coordination_without_a_second_phrase_of_the_same_kind_is_no_gapping(parse, text, expected):
+    assert _cores(parse(text))[:1] == expected
+
+
+def test_a_place_behind_the_object_of_a_verb_that_moves_nothing_tells_which_object(parse):
+    (empty,) = parse("Empty the tray under the toaster.")
+    assert _core(empty) == ("empty", ("tray",), frozenset())
+    assert [(p.word, p.objects[0].noun.lemma) for p in empty.objects[0].preps] == [("under", "toaster")]
+    (slide,) = parse("Slide the tray under the toaster.")
+    assert _core(slide) == ("slide", ("tray",), frozenset({("under", ("toaster",))}))
+    (rinse,) = parse("Rinse the brush under the tap.")
+    assert _core(rinse)[2] == frozenset({("under", ("tap",))})
+
+
+def test_a_resulting_state_the_tagger_took_for_a_verb_keeps_its_object(parse):
+    (ins,) = parse("Pat the salmon dry with paper towels.")
+    assert _core(ins) == ("pat", ("salmon",), frozenset({("with", ("paper_towel",))}))
+
+
+@pytest.mark.parametrize("text", ["Drain cleaners can damage old pipes.", "Dust collects quickly on open shelves.",
+                                  "Salt draws moisture out of vegetables."])
+def test_a_statement_opening_with_a_noun_that_is_also_a_verb_gives_no_command(parse, text):
+    assert parse(text) == ()
+
+
+@pytest.mark.parametrize("text, verb", [("Let it cool.", "let"), ("Use whatever is left.", "use")])
+def test_a_small_clause_or_a_free_relative_is_no_statement(parse, text, verb):
+    assert [i.verb.lemma for i in parse(text)] == [verb]

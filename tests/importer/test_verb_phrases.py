@@ -1,0 +1,100 @@
+"""Particles, amounts and times in the verb phrase, and commands hidden in a coordination, on real
+spaCy parses and real WordNet.
+
+The sentences are written for these tests (none is from a gold file)."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.service import get_importer
+
+
+@pytest.fixture(scope="module")
+def parse():
+    parser = get_importer().parser
+    return lambda text: parser.parse_step(text).instructions
+
+
+def _core(ins):
+    return (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects),
+            frozenset((p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Rinse off the mugs.", ("rinse_off", ("mug",), frozenset())),            # object hung on the particle
+    ("Dry off the spoons.", ("dry", ("spoon",), frozenset())),                # no "dry off" in WordNet
+    ("Wipe down the shelves.", ("wipe", ("shelf",), frozenset())),
+    ("Turn the burner down.", ("turn_down", ("burner",), frozenset())),
+    ("Set the dough aside.", ("set_aside", ("dough",), frozenset())),
+    ("Walk down the hallway.", ("walk", (), frozenset({("down", ("hallway",))}))),   # a motion: a place
+])
+def test_particles(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
+    (ins,) = parse("Place the knives in the block with the blades down.")
+    assert ins.verb.lemma == "place"
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Pour off most of the grease.", ("pour", ("grease",), frozenset())),
+    ("Add some of the broth.", ("add", ("broth",), frozenset())),
+    ("Pour half of the soup into the bowl.", ("pour", ("soup",), frozenset({("into", ("bowl",))}))),
+])
+def test_a_part_of_some_stuff_is_that_stuff_and_its_place_is_the_action_s(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, verbs", [
+    ("Scrub the sink with a brush, then rinse.", ["scrub", "rinse"]),
+    ("Stir in the onions and season with salt.", ["stir", "season"]),
+])
+def test_behind_then_or_before_a_phrase_of_its_own_a_mistagged_verb_starts_a_command(parse, text, verbs):
+    assert [i.verb.lemma for i in parse(text)] == verbs
+
+
+def test_abstract_nouns_of_one_kind_stay_coordinated(parse):
+    (ins,) = parse("Check the apples for firmness and color.")
+    assert _core(ins)[2] == frozenset({("for", ("firmness", "color"))})
+
+
+@pytest.mark.parametrize("text", ["Water the ferns once a week.", "Stir the sauce every few minutes.",
+                                  "Turn the chops every 2 minutes."])
+def test_a_frequency_is_no_duration(parse, text):
+    (ins,) = parse(text)
+    assert ins.time is None and all(o.noun.lemma != "minute" for o in ins.objects)
+
+
+@pytest.mark.parametrize("text, value, unit", [("Let the beans soak for half an hour.", 0.5, "hour"),
+                                               ("Fry the garlic for another minute.", 1.0, "minute")])
+def test_durations(parse, text, value, unit):
+    (ins,) = parse(text)
+    assert (ins.time.value, ins.time.unit) == (value, unit)
+
+
+def test_plural_pinches_are_a_unit(parse):
+    (add,) = parse("Add two pinches of salt.")
+    assert [o.noun.lemma for o in add.objects] == ["salt"]
+    assert [(q.value, q.unit) for q in add.quantities] == [(2.0, "pinch")]
+
+
+def test_a_duration_with_at_least_an_and_a_second_verb(parse):
+    cover, chill = parse("Cover and chill for at least an hour.")
+    assert cover.verb.lemma == "cover" and (chill.verb.lemma, chill.time.value, chill.time.unit) == ("chill", 1.0, "hour")
+
+
+def test_an_adverb_the_parser_took_for_the_landmark_leaves_the_noun_below_it(parse):
+    (ins,) = parse("Cut the toast in half diagonally.")
+    assert _core(ins) == ("cut", ("toast",), frozenset({("in", ("half",))}))
+
+
+def test_a_noun_the_parser_tagged_as_a_present_verb_is_no_command(parse):
+    assert [i.verb.lemma for i in parse("Turn the vase a quarter turn every week.")] == ["turn"]
+
+
+def test_a_verb_with_a_pronoun_object_behind_and_is_a_command_even_when_it_names_a_food(parse):
+    slice_, toast = parse("Slice the loaf and toast it.")
+    assert _core(slice_) == ("slice", ("loaf",), frozenset()) and toast.verb.lemma == "toast"
