@@ -137,7 +137,9 @@ def eval_import(gold: Optional[Path] = typer.Option(None, "--gold", help="gold f
                                                                         "from the other how-tos of the file"),
                 virtualhome: Optional[Path] = typer.Option(None, "--virtualhome", help="SILVER coverage on VirtualHome "
                                                            "descriptions (JSON Lines) instead of a gold file"),
-                limit: Optional[int] = typer.Option(None, "--limit", min=1, help="with --virtualhome: first N records")) -> None:
+                limit: Optional[int] = typer.Option(None, "--limit", min=1, help="with --virtualhome: first N records"),
+                errors: bool = typer.Option(False, "--errors", help="also list every failure: where, its cause, "
+                                                                    "gold vs predicted")) -> None:
     """Score the importer against a gold file: the paper's Tables 2/3 and Fig. 15, plus word senses
     (or, with --virtualhome, silver coverage figures on VirtualHome task descriptions)."""
     from app.importer import evaluate as ev
@@ -163,9 +165,13 @@ def eval_import(gold: Optional[Path] = typer.Option(None, "--gold", help="gold f
     except ImporterError as err:
         _fail(str(err))
     if as_json:
-        _print_json(report.to_json())
-    else:
-        print_report(report)
+        _print_json(report.to_json(errors=errors))
+        return
+    print_report(report)
+    if errors:
+        from app.importer.render import error_lines
+
+        print("\n".join(error_lines(report)))
 
 
 @bench_app.command("import")

@@ -130,6 +130,12 @@ def test_cli_eval_import_json(tmp_path):
     assert data["sense_accuracy"] == 1.0
     result = CliRunner().invoke(app, ["eval", "import", "--gold", str(tmp_path / "none.jsonl")])
     assert result.exit_code == 2 and "cannot read gold file" in result.output
+    wrong = gold.read_text(encoding="utf-8").replace('"lemma": "cup"', '"lemma": "mug"')
+    gold.write_text(wrong, encoding="utf-8")
+    result = CliRunner().invoke(app, ["eval", "import", "--gold", str(gold), "--errors"])
+    assert result.exit_code == 0, result.output
+    assert "t:1 not_recognized: Put the cup on the table." in result.output
+    assert "gold put[put.v.01] (mug) on(table)" in result.output and "pred put[put.v.01] (cup) on(table)" in result.output
 
 
 @pytest.mark.skipif(not DEV_GOLD.is_file(), reason="the dev set ../shared/data/howtos/comp_ehow is not present")
