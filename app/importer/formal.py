@@ -104,8 +104,10 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
     """The action concept the objects and goals call for: putting dishes into a dishwasher is
     ``LoadingADishwasher``; turning on a kettle (or the top of a stove) ``TurningOnHeatingDevice``.
     Noun modifiers count as the whole they name ("stove" of "stove top")."""
-    concept = ins.action
-    if concept is None or not ontology.has_class(concept):
+    concept = ins.action if ins.action is not None and ontology.has_class(ins.action) else None
+    if ins.complement is not None and (concept is None or ins.complement.pos == "VERB"):
+        concept = complement_action(ontology, ins) or concept     # "let the potatoes cool": cooling
+    if concept is None:
         return None
     objects = [o.noun.concept for o in ins.objects]
     objects += [noun_concept(a) for o in ins.objects for a in o.adjectives]
@@ -115,6 +117,28 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
     goals = [o.noun.concept for p in places for o in p.objects]
     goals += [noun_concept(a) for p in places for o in p.objects for a in o.adjectives]
     return ontology.refine_action(concept, objects, goals)
+
+
+def complement_action(ontology, ins: Instr) -> str | None:
+    """The action a complement names: the first of the word's three most frequent WordNet verb
+    senses that is a change of state (``verb.change``) and maps to an action concept.  The verb of a
+    causative's small clause names the action whatever the causative's sense ("let the syrup cool"
+    is cooling: "let" only lets it happen); a resulting state only where the verb names none ("pat
+    the potatoes dry" is drying, "wipe it dry" wiping).  A complement that is no change ("let the
+    dough rest", "let it sit") names no action: the thing is only left alone."""
+    if ins.complement is None or ins.complement.pos not in ("VERB", "ADJ"):
+        return None     # an embedded question names what is found out, not the action
+    from app.kb.mapping import load_mapping
+    from app.kb.wordnet import get_wordnet
+
+    mapping = load_mapping()
+    for sense in get_wordnet().synsets(ins.complement.lemma, "v")[:3]:
+        if sense.lexname() != "verb.change":
+            continue
+        for concept in mapping.concepts_for_synset(sense.name()):
+            if ontology.has_class(concept) and ontology.is_action(concept):
+                return concept
+    return None
 
 
 def failures_of(ins: Instr, step_index: int, text: str, has_concept: bool) -> list[ImportFailure]:

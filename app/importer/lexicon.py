@@ -32,6 +32,12 @@ def _prepositions() -> dict[str, str]:
     return table
 
 
+@functools.lru_cache(maxsize=1)
+def _fixed_things() -> frozenset[str]:
+    lines = (_DATA / "fixed_things.txt").read_text(encoding="utf-8").splitlines()
+    return frozenset(w.strip() for w in lines if w.strip() and not w.startswith("#"))
+
+
 class Lexicon:
     """WordNet look-ups of the parser, cached (each is asked many times per how-to)."""
 
@@ -84,6 +90,18 @@ class Lexicon:
         kinds = {n for s in senses[:2] for h in [s, *s.closure(lambda x: x.hypernyms())] for n in h.lemma_names()}
         return not kinds & {"heat", "cook"}
 
+    def takes_place(self, lemma: str) -> bool:
+        """WordNet's first sense has a frame with a prepositional phrase ("Somebody ----s something
+        PP": put, pour, hang): the verb takes its object, or its doer, to a place."""
+        senses = self.wn.synsets(lemma, "v")
+        return bool(senses) and bool(set(senses[0].frame_ids()) & {20, 21, 22})
+
+    def fixed_in_place(self, lemma: str) -> bool:
+        """WordNet's first noun sense is a kind of surface, structure or fixture of a building
+        (``data/fixed_things.txt``: floor, wall, window, sink): a thing that stays where it is."""
+        senses = self.wn.synsets(lemma, "n")
+        return bool(senses) and any(h.name() in _fixed_things() for h in senses[0].closure(lambda s: s.hypernyms()))
+
     def same_kind(self, word: Token, partner: Token) -> bool:
         """Two coordinated words name the same kind of thing (some WordNet noun sense of both is a
         food: "salt and pepper"; "a spoon and discard", "the pan and cook" share none; of two
@@ -102,6 +120,10 @@ class Lexicon:
         senses = self.wn.synsets(lemma, "v")
         return bool(senses) and senses[0].lexname() == "verb.motion"
 
+    def only_noun(self, word: str) -> bool:
+        """WordNet knows the word as a noun and as nothing else ("oven", not "well" or "back")."""
+        return word.isalpha() and bool(self.wn.synsets(word, "n")) and not any(self.wn.synsets(word, pos) for pos in "vars")
+
     def has_adjective(self, word: str) -> bool:
         return bool(self.wn.synsets(word, "a") or self.wn.synsets(word, "s"))
 
@@ -112,9 +134,15 @@ class Lexicon:
     def _physical_compound(self, lemma: str) -> bool:
         return "_" in lemma and any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
 
-    def adjective_like(self, tok: Token) -> bool:
-        """A bare word the tagger took for a noun that WordNet knows mostly as an adjective."""
-        if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") or c.lower_ == "of" for c in tok.children):
+    def resulting_state(self, tok: Token) -> bool:
+        """A word the tagger took for a noun that is an adjective to WordNet and names no thing
+        ("the counter dry": dry; not "the TV remote", a remote control)."""
+        return self.adjective_like(tok, alone=False) and not self.physical(tok.lower_)
+
+    def adjective_like(self, tok: Token, alone: bool = True) -> bool:
+        """A bare word (or with ``alone=False`` any word) the tagger took for a noun that WordNet
+        knows mostly as an adjective."""
+        if alone and any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") or c.lower_ == "of" for c in tok.children):
             return False    # "most of the fat" names the fat
         word = tok.lower_
         return len(self.wn.synsets(word, "a")) + len(self.wn.synsets(word, "s")) > len(self.wn.synsets(word, "n"))

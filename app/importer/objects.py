@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
+from typing import Iterator
 
 from spacy.tokens import Token
 
 from app.importer import quantity as Q
 from app.importer import syntax as S
+from app.importer.coref import Resolver
 from app.importer.lexicon import Lexicon
 from app.importer.types import Obj, Prep, Word
 
@@ -17,10 +19,11 @@ _WORDLIKE = re.compile(r"[A-Za-z][A-Za-z' -]*")
 
 
 class ObjectBuilder:
-    """Builds ``Obj`` values; a pronoun becomes a copy of its antecedent marked ``coref``."""
+    """Builds ``Obj`` values; a pronoun becomes a copy of its antecedent (``coref.py``) marked ``coref``."""
 
     def __init__(self, lexicon: Lexicon) -> None:
         self.lex = lexicon
+        self.coref = Resolver(lexicon, self.named)
 
     def build(self, tok: Token, ante: Obj | None, depth: int = 0) -> tuple[Obj | None, set[int]]:
         """``Obj(noun, adjectives, preps, quantity)`` for a noun token, following "400 ml of milk"."""
@@ -75,23 +78,22 @@ class ObjectBuilder:
                     preps.append(Prep(word, objs))
         return Obj(Word(lemma, "NOUN"), adjectives, tuple(preps), amount), ({tok.i} if amount else set())
 
-    def antecedent(self, tok: Token, prior: Obj | None, ante: Obj | None) -> Obj | None:
-        """What "it" refers to: the object of the previous instruction of this step, else a noun
-        earlier in the sentence ("when the pasta is done, taste it"), else the previous step's."""
-        if tok.lower_ not in PRONOUNS or prior is not None:
-            return prior or ante
-        # "if you are packing it for lunch, wrap it": a repeated pronoun refers to what the first did
-        first = next((t for t in tok.sent if t.lower_ == tok.lower_), tok)
-        return self.mentioned(tok.sent[: first.i - tok.sent.start], tok.lower_) or ante
+    def build_all(self, tok: Token, b, ante: Obj | None) -> list[tuple[Obj, set[int]]]:
+        """``build`` for an object or landmark of instruction ``b`` that may be a pronoun: that
+        resolves to the thing(s) ``coref.py`` scores best ("wash them": the shelves and the drawers)."""
+        if tok.lower_ in PRONOUNS:
+            return [(replace(o, coref=True, quantity=None), set()) for o in self.coref.resolve(tok, b, ante)]
+        obj, qtoks = self.build(tok, b.prior or ante)   # "the bottom of it": the previous instruction's object
+        return [] if obj is None else [(obj, qtoks)]
 
-    def mentioned(self, tokens, pronoun: str | None = None) -> Obj | None:
-        """The last thing named among ``tokens`` that ``pronoun`` can refer to: "it" to no plural
-        ("lay the fillets on it": the grill), "them" to a plural (any, without a pronoun)."""
+    def named(self, tokens) -> Iterator[tuple[Token, Obj]]:
+        """The physical things named among ``tokens`` (subjects, objects, landmarks), last first."""
         for t in reversed(list(tokens)):
             if t.pos_ in ("NOUN", "PROPN", "ADJ") and t.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "attr"):
-                if pronoun is not None and (t.tag_ in ("NNS", "NNPS")) != (pronoun == "them"):
-                    continue
                 obj, _ = self.build(t, None)
                 if obj is not None and (self.lex.physical(obj.noun.lemma) or not self.lex.has_noun(obj.noun.lemma)):
-                    return obj
-        return None
+                    yield t, obj
+
+    def mentioned(self, tokens) -> Obj | None:
+        """The last thing named among ``tokens`` ("When the grill is hot, lay the fillets on it")."""
+        return next((obj for _, obj in self.named(tokens)), None)

@@ -143,7 +143,10 @@ def blank_temperatures(text: str) -> tuple[str, list[tuple[int, Quant]]]:
 
 def frequency(noun: Token) -> bool:
     """ "every few minutes", "once a week", "twice a day": how often, which is no duration."""
-    return any(c.lower_ in _FREQUENCY for c in noun.children if c.dep_ in ("det", "advmod", "predet", "quantmod", "amod"))
+    marks = [c for c in noun.children if c.dep_ in ("det", "advmod", "predet", "quantmod", "amod", "nummod")]
+    # "every/quantmod few/amod seconds": the mark may hang on the number word
+    marks += [g for c in marks for g in c.children if g.dep_ in ("quantmod", "advmod", "det")]
+    return any(c.lower_ in _FREQUENCY for c in marks)
 
 
 def duration(noun: Token) -> Quant | None:

@@ -284,6 +284,9 @@ class SenseDisambiguator:
         spec = self.onto.preposition(p.word)
         return spec is not None and spec.kind in ("goal", "destination", "level")
 
+    def _household_thing(self, concept: str | None) -> bool:
+        return concept is not None and self.onto.has_class(concept) and self.onto.is_a(concept, "HouseholdObject")
+
     def is_command(self, ins: Instr) -> bool:
         """An instruction names an action: a verb WordNet knows that is not a bare verb of feeling or
         thinking ("Enjoy!", "Remember that ...", "Reflect."), nor a verb of feeling with an object
@@ -293,8 +296,13 @@ class SenseDisambiguator:
         lexname = self.wn.synset(ins.verb.candidates[0]).lexname()
         mapped = any(self._action_concept(c, ins.verb.lemma) for c in ins.verb.candidates[:3])
         bare = not (ins.objects or ins.preps or ins.time or ins.quantities)
-        if ins.objects and not ins.preps and all(self._abstract(o.noun.synset) for o in ins.objects):
-            return False    # "have fun cooking", "take your time": no action on no thing
+        if ins.objects and not ins.preps and all(self._abstract(o.noun.synset) and not self._household_thing(o.noun.concept)
+                                                 for o in ins.objects):
+            return False    # "have fun cooking", "take your time": no action on no thing (a receipt is one)
+        if bare and ins.complement is not None and mapped:
+            return True     # "check if the potatoes are done": what is checked is the clause
+        if lexname == "verb.body" and not mapped:
+            return False    # the reader's own body ("relax", "sit back", "stretch your legs"): advice, no robot action
         if bare:
             return lexname not in ("verb.emotion", "verb.cognition") and (mapped or lexname not in _MENTAL)
         return mapped or lexname != "verb.emotion"

@@ -13,12 +13,14 @@ from app.importer.lexicon import PHYSICAL, Lexicon
 PAREN = re.compile(r"\(([^()]*)\)")
 CONDITION_MARKS = {"if", "when", "once", "until", "after", "before", "as", "while", "whenever", "unless",
                    "for"}   # "wait for the water to boil"
-NEXT_HEADS = {"next", "close", "near", "adjacent"}
+NEXT_HEADS = {"next", "close", "near", "adjacent", "away"}     # "next to", "away from": a head the parser splits off
 GOAL_PREPS = {"in", "into", "on", "onto", "to"}
 LOCATIVE_PREPS = {"in", "inside", "on", "under", "beneath", "near", "behind", "at", "by", "next_to", "inside_of"}
 STATIC_PREPS = {"under", "beneath", "below", "underneath", "behind", "inside", "beside", "near", "next", "above"}
 SPATIAL_PREPS = GOAL_PREPS | LOCATIVE_PREPS | NEXT_HEADS | {"into", "onto", "over", "above", "below", "beside", "from",
                                                           "off", "out", "outside", "underneath", "between", "across"}
+PARTICLE_ADVERBS = {"back", "away", "aside", "out", "up", "down", "over", "off", "in", "on"}   # "turn it back on"
+STUFF_PREPS = SPATIAL_PREPS | {"with"}     # phrases a measured or contained stuff hands to its action
 
 
 def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
@@ -47,7 +49,17 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
                 target = next((c for c in inner.children if c.dep_ == "pobj"), None)
                 return f"{p.lower_}_{inner.lower_}", coordinated(target) if target is not None else [], kind
         return p.lower_, [], "spatial"
+    if pobj.pos_ in ("ADV", "ADJ") and not lex.has_noun(pobj.lower_):
+        # "cut it in half/advmod diagonally/pobj", "fold it in half lengthwise/JJ": the parser took
+        # the adverb behind for the landmark
+        below = next((c for c in pobj.children if c.pos_ in ("NOUN", "PROPN") and c.i < pobj.i), None)
+        pobj = below if below is not None else pobj
     return p.lower_, coordinated(noun_head(pobj)), lex.complex_preposition(p.lower_) or "spatial"
+
+
+def heads_complex_preposition(tok: Token, lex: Lexicon) -> bool:
+    """ "away/advmod from/prep the edge": the word and a preposition below it are one preposition."""
+    return any(c.dep_ == "prep" and lex.complex_preposition(f"{tok.lower_} {c.lower_}") for c in tok.children)
 
 
 def clause_initial(tok: Token) -> bool:
@@ -65,6 +77,24 @@ def noun_head(tok: Token) -> Token:
     clause, so the noun right behind is the phrase's head and the first word its modifier."""
     return next((c for c in tok.children if c.dep_ in ("acl", "appos") and c.pos_ in ("NOUN", "PROPN")
                  and c.i == tok.i + 1 and not any(g.dep_ == "det" for g in c.children)), tok)
+
+
+def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
+    """The noun a direct object is about: "a nonstick/dobj frying pan/acl" (``noun_head``); "shake the
+    bottle/nsubj head/VB,dobj down": a verb cannot be the object, the noun the parser made its
+    subject right behind the command is; "wipe the counter/compound dry/dobj": an adjective heads no
+    object, the noun before it does (complements.py keeps the state)."""
+    if dobj.pos_ == "NOUN" and lex.resulting_state(dobj):
+        before = next((c for c in dobj.children if c.dep_ == "compound" and c.i == dobj.i - 1
+                       and c.pos_ in ("NOUN", "PROPN")), None)
+        if before is not None:
+            return before
+    if dobj.pos_ in ("VERB", "AUX"):
+        subject = next((c for c in dobj.children if c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN")
+                        and c.left_edge.i == verb.i + 1), None)
+        if subject is not None:
+            return subject
+    return noun_head(dobj)
 
 
 def split_parentheticals(text: str) -> tuple[str, list[tuple[int, str]], list[tuple[int, int]]]:
@@ -116,6 +146,30 @@ def content(tok: Token) -> Token:
     return tok
 
 
+def contained(tok: Token, lex: Lexicon) -> Token:
+    """The stuff a container or an amount holds ("a box of baking soda", "a pinch of salt"), else
+    ``tok``: a place or a partner phrase hung on that stuff is the action's, not the stuff's."""
+    stuff = content(tok)
+    if stuff.i != tok.i:
+        return stuff
+    of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None) if of is not None else None
+    return inner if inner is not None and lex.is_substance(inner.lemma_.lower()) and lex.physical(tok.lemma_.lower()) else tok
+
+
+def behind_fixed_object(p: Token, verb: Token, lex: Lexicon) -> bool:
+    """``p`` stands right behind the last of the verb's objects, which is a thing fixed in the house
+    ("the floor under the sofa", "the wall behind the stove"): a fixed thing is not taken anywhere,
+    so a static place behind it says which one it is."""
+    start = p.head.i if p.head.lower_ in NEXT_HEADS else p.i
+    noun = verb.doc[start - 1] if start > 0 else None
+    if noun is None or noun.pos_ not in ("NOUN", "PROPN"):
+        return False
+    listed = noun.dep_ == "dobj" and noun.head.i == verb.i or noun.dep_ == "conj" and (
+        noun.head.dep_ in ("dobj", "conj") or noun.head.i == verb.i)
+    return listed and lex.fixed_in_place(lex.noun_lemma(noun.lemma_.lower(), noun.lower_))
+
+
 def modifies_landmark(goal: Token, p: Token) -> bool:
     """ "into the small box inside the lid": a locative right behind a goal's landmark describes
     that landmark, not a second goal of the action."""
@@ -127,7 +181,8 @@ def after_verb_or_object(verb: Token, tok: Token) -> bool:
     """``tok`` follows the verb or its direct object at once: the place of a particle ("put them
     away", "put the toaster and the kettle back")."""
     objects = {t.i for c in verb.children if c.dep_ == "dobj" for t in c.subtree}
-    return tok.i > verb.i and all(i in objects for i in range(verb.i + 1, tok.i))
+    # "plug the fridge back in": another particle may stand between
+    return tok.i > verb.i and all(i in objects or verb.doc[i].lower_ in PARTICLE_ADVERBS for i in range(verb.i + 1, tok.i))
 
 
 def new_clause(verb: Token) -> bool:
@@ -146,6 +201,27 @@ def comma_splice(verb: Token) -> bool:
     return (verb.dep_ == "conj" and verb.tag_ == "VB" and first.i > 0 and verb.doc[first.i - 1].text in (",", ";")
             and not any(c.dep_ in ("nsubj", "nsubjpass") for c in verb.children)
             and not any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children))   # "the oil will ..., help"
+
+
+def consequence_command(verb: Token) -> bool:
+    """ "Unpopped kernels can hurt your teeth, so remove them": behind ", so" a base-form verb with no
+    subject or auxiliary of its own is a command drawn from the statement before, whoever that
+    statement is about (the statement does not lend it its subject, as "and" would)."""
+    if verb.dep_ != "conj" or verb.tag_ not in ("VB", "VBP") \
+            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "aux") for c in verb.children):
+        return False
+    j = verb.i - 1
+    while j > 0 and verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so":     # ", so carefully remove"
+        j -= 1
+    return j > 0 and verb.doc[j].lower_ == "so" and verb.doc[j - 1].text in (",", ";")
+
+
+def run_on_command(verb: Token) -> bool:
+    """ "add 400ml of milk (up to the line) shake the bottle": a base-form verb behind a comma, a
+    conjunction or a removed parenthetical that the parser made the complement of the command
+    before it, with no "to" or subject of its own, is a command of its own."""
+    return (verb.dep_ in ("xcomp", "ccomp") and verb.tag_ in ("VB", "VBP") and verb.i > verb.head.i and new_clause(verb)
+            and not any(c.dep_ in ("aux", "mark", "nsubj", "nsubjpass") for c in verb.children))
 
 
 def leading_command(verb: Token) -> bool:

@@ -77,6 +77,11 @@ class Instr:
     quantities: tuple[Quant, ...] = ()
     condition: str | None = None    # "when the pasta is done" kept as text
     action: str | None = None       # the action concept the verb sense maps to
+    # what the clause behind the object says of it: the verb of a small clause ("let the potatoes
+    # cool": Word("cool", "VERB")), a resulting state ("pat them dry": Word("dry", "ADJ")) or the
+    # predicate of an embedded question ("check if they are done": Word("done", "SCONJ")); formal.py
+    # lets a verb or a state name the action (complements.py)
+    complement: Word | None = None
 
 
 # --- formal instructions ---------------------------------------------------------------

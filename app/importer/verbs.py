@@ -39,6 +39,15 @@ class VerbFinder:
         if first.head.dep_ == "ROOT" and first.dep_ in ("amod", "compound", "nmod", "punct", "dep") \
                 and first.head.pos_ in ("NOUN", "PROPN") and first.i < first.head.i:
             return first, first.head, True
+        if first.tag_ == "VB" and first.dep_ == "advcl" and first.head.dep_ == "ROOT" and first.i < first.head.i \
+                and not any(c.dep_ in ("mark", "aux", "nsubj") for c in first.children) \
+                and not self._is_imperative(first.head, False):
+            # a clause that opens with a bare base-form verb and no subordinator is the command; the
+            # parser made it subordinate to a later noun of its object list ("Dust the shelves, the
+            # TV/ROOT stand and the lamps": a further object) or to a result clause ("Leave the
+            # butter out, so it's/ROOT soft")
+            noun = first.head if first.head.pos_ in ("NOUN", "PROPN") else None
+            return first, noun, False
         return sent.root, None, False
 
     @staticmethod
@@ -50,7 +59,7 @@ class VerbFinder:
                          and (c.tag_ == "VBG" or any(a.dep_ == "aux" and a.lower_ == "to" for a in c.children))), None)
 
         lemma = verb.lemma_.lower()
-        sure = next((c for c in verb.children if c.lower_ in ("sure", "certain")
+        sure = next((c for c in verb.children if c.lower_ in ("sure", "certain", "careful")   # "be careful not to burn it"
                      and c.dep_ in ("acomp", "ccomp", "oprd", "advmod")), None)
         if lemma in ("make", "be") and sure is not None:
             return to_verb(sure) or to_verb(verb)
@@ -89,8 +98,10 @@ class VerbFinder:
                     if child.dep_ in ("dep", "parataxis") and S.new_clause(child) and not narrated \
                             or (child.dep_ == "conj" and (imperative or not narrated and S.comma_splice(child))) \
                             or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
-                            or (imperative and S.leading_command(child)):
-                        queue.extend(self._verb_like(child))
+                            or (imperative and (S.leading_command(child) or S.run_on_command(child))):
+                        queue.extend(self._verb_like(child, imperative and child.dep_ == "conj"))
+                    elif child.dep_ == "conj" and S.consequence_command(child):
+                        queue.append((child, False))    # "kernels can hurt your teeth, so remove them"
                     elif child.dep_ == "advmod" and imperative:
                         queue.extend(self._verb_like(child)[1:] if child.pos_ == "VERB" else self._verb_like(child))
             if imperative:
@@ -99,9 +110,12 @@ class VerbFinder:
                              and d.head.pos_ in ("NOUN", "PROPN") and not S.inside_clause(d.head, tok)
                              and not self.lex.same_kind(d, d.head))     # "glass and mirror/VBP cleaner"
 
-    def _verb_like(self, tok: Token) -> list[tuple[Token, bool]]:
+    def _verb_like(self, tok: Token, commanded: bool = False) -> list[tuple[Token, bool]]:
         if tok.pos_ in ("VERB", "AUX"):
-            return [(tok, False)]
+            # "fold the blankets and lay/VBD them over the sofa": coordinated with a command, a form
+            # that is also a base form ("lay", the past of "lie") is that command's base form
+            return [(tok, commanded and tok.tag_ in ("VBD", "VBN") and tok.lower_ != tok.lemma_.lower()
+                     and self.lex.is_base_verb(tok.lower_) and not any(c.dep_ in _SUBJECTS for c in tok.children))]
         if self.lex.is_base_verb(tok.lower_) and any(c.dep_ == "dobj" for c in tok.children):
             return [(tok, True)]    # "unplug the toaster and empty/ADJ the tray": only a verb takes an object
         # a verb coordinated behind a noun or adverb the parser hung on the verb

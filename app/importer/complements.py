@@ -1,0 +1,64 @@
+"""What the clause behind an instruction's object says of it (``Instr.complement``).
+
+Some commands name their action not with the verb but with a word behind the object:
+
+* a causative verb with a small clause ("let the potatoes cool", "allow the syrup to thicken"): the
+  thing is the small clause's subject and the event is its verb -- "let" only lets it happen;
+* a resulting state ("pat the potatoes dry", "wipe it dry"): the adjective says what the action
+  achieves, which names the action where the verb names none the robot knows ("pat");
+* an embedded question ("check if the potatoes are done", "see whether the oven is hot"): the
+  verb has no object, the clause is what is found out.
+
+The complement's ``pos`` tells the three apart: VERB, ADJ, and SCONJ for a question (the tag of the
+"if" that heads it), whose lemma is the question's predicate ("done").
+
+The parser only records the word; ``formal.py`` decides whether it names the action.
+"""
+from __future__ import annotations
+
+from spacy.tokens import Token
+
+from app.importer.lexicon import Lexicon
+from app.importer.types import Word
+
+CAUSATIVES = {"let", "allow", "leave", "have", "make", "keep"}   # "let them cool for 5 minutes"
+SMALL_SUBJECTS = {"nsubj", "npadvmod"}    # "pat the chicken/npadvmod dry": the parser's guess at a small clause
+_QUESTION_MARKS = {"if", "whether"}
+
+
+def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
+    """The head of the small clause right behind the verb whose subject is the thing acted on: "let
+    the dough rest", "pat the chicken dry" ("pat the fish dry/VB": a word WordNet knows as an
+    adjective is that state, whatever its tag)."""
+    return next((c for c in verb.children if (c.dep_ in ("ccomp", "xcomp") and lemma in CAUSATIVES
+                                              or c.dep_ in ("ccomp", "xcomp", "amod", "acomp", "oprd", "relcl")
+                                              and (c.pos_ == "ADJ" or lex.has_adjective(c.lower_)))
+                 and any(s.dep_ in SMALL_SUBJECTS and s.left_edge.i == verb.i + 1 for s in c.children)), None)
+
+
+def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Word | None:
+    """The word the clause behind the object says of it (module docstring), or None."""
+    if small is not None:
+        if lemma in CAUSATIVES and small.dep_ in ("ccomp", "xcomp") and lex.is_base_verb(small.lower_):
+            return Word(small.lower_, "VERB")   # "let the syrup cool/JJ": a bare infinitive behind "let"
+        return Word(small.lower_, "ADJ")
+    for c in verb.children:
+        # "wipe the sink dry/oprd": a state behind the object (not "set the pie aside to cool", a purpose)
+        if c.dep_ in ("oprd", "acomp") and c.pos_ == "ADJ" and c.i > verb.i and lex.has_adjective(c.lower_) \
+                and any(d.dep_ == "dobj" and d.i < c.i for d in verb.children):
+            return Word(c.lower_, "ADJ")
+        if c.dep_ == "dobj" and c.pos_ == "NOUN" and lex.resulting_state(c) \
+                and any(d.dep_ == "compound" and d.i == c.i - 1 for d in c.children):
+            return Word(c.lower_, "ADJ")    # "wipe the counter/compound dry/dobj"
+    asked = question(verb, lemma, lex)     # "check if they are done": tagged as its "if", a subordinator
+    return Word(asked.lemma_.lower(), "SCONJ") if asked is not None else None
+
+
+def question(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
+    """The embedded question a verb with no object asks ("check if/whether the rice is cooked"),
+    which the parser may have taken for a condition (advcl) when the verb can take a clause."""
+    if any(c.dep_ == "dobj" for c in verb.children):
+        return None     # "check the oven if it is hot": a condition
+    return next((c for c in verb.children if (c.dep_ == "ccomp" or c.dep_ == "advcl" and lex.takes_clause(lemma))
+                 and any(m.dep_ == "mark" and m.lower_ in _QUESTION_MARKS for m in c.children)
+                 and any(s.dep_ in ("nsubj", "nsubjpass", "expl") for s in c.children)), None)   # not "repeat if necessary"

@@ -1,0 +1,200 @@
+"""Pronoun resolution: which earlier thing "it" / "them" names, chosen by a small scoring model.
+
+Every thing named before the pronoun is a candidate: each object and landmark of the step's
+earlier instructions (a coordinated group of objects also as one plural candidate), the nouns
+ahead of the pronoun's verb ("When the potatoes are soft, take them out") and what the previous
+step acted on.  A candidate's score adds up
+
+* number: "it" names no plural and no group, "them" no singular (an unknown number is not judged);
+* recency: each instruction further back costs; a landmark was named after its object;
+* role: the thing acted on is the most salient (centering: "take the cup out of the cupboard and
+  put it on the table" is the cup), a subject ahead of the verb next, a group member least;
+* selectional fit (``data/coref.tsv``): what the pronoun's verb wants -- "fill it" a container,
+  "close it" something that opens, "switch it on" a device, "set it on the stove" no stuff just
+  poured into a container ("pour the oil into the pot and set it on the stove": the pot holds
+  it); else the ontology's preference for the objects of the verb's action ("drink it": a drink).
+
+Kinds are ontology classes (the candidate's WordNet senses mapped by ``app.kb.mapping``) or
+WordNet synsets (hypernyms of its senses).  The best score wins, a tie goes to the most recent.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Callable, Iterable
+
+from spacy.tokens import Doc, Token
+
+from app.importer.lexicon import PHYSICAL, Lexicon
+from app.importer.types import Obj
+from app.kb.mapping import load_mapping
+from app.kb.ontology import load_ontology
+
+if TYPE_CHECKING:
+    from app.importer.parse import _Instr
+
+_TABLE = Path(__file__).with_name("data") / "coref.tsv"
+PLURAL_TAGS = ("NNS", "NNPS")
+_CONTAINING = {"in", "into", "inside", "to"}     # "pour the oil into the pot", "add the sugar to the tea"
+_STUFF = ("FluidTangibleThing", "Granular")      # what takes the shape of its container
+# the model's weights: a misfit of the verb outweighs the object's role and two instructions' age
+W_NUMBER = 3.0      # "it" for a plural or a group, "them" for a singular
+W_AGE = 0.4         # each instruction further back
+W_LATER = 0.2       # a landmark is named after its instruction's object
+ROLE = {"object": 1.0, "subject": 0.9, "named": 0.7, "landmark": 0.0, "member": 0.0}
+W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
+W_AVOID = 2.0       # ... or avoids a kind it is
+W_ACTION = 1.0      # the ontology's preference for the objects of the verb's action is missed
+
+
+@dataclass(frozen=True)
+class Candidate:
+    objs: tuple[Obj, ...]       # one thing, or a coordinated group
+    plural: bool | None         # None: unknown
+    role: str                   # a key of ROLE
+    age: int                    # instructions back
+    content: bool = False       # stuff the step put into something
+
+
+@dataclass(frozen=True)
+class Rule:
+    verbs: frozenset[str]       # WordNet verb synsets; empty: any verb
+    slots: frozenset[str]       # "object" or the prepositions of a pronoun landmark
+    needs: frozenset[str]       # prepositions the verb must also have (empty: none)
+    wants: tuple[str, ...]
+    avoids: tuple[str, ...]
+
+
+@functools.lru_cache(maxsize=1)
+def rules() -> tuple[Rule, ...]:
+    """The rows of ``data/coref.tsv``."""
+    def words(field: str) -> tuple[str, ...]:
+        return () if field in ("-", "*") else tuple(field.split())
+
+    table = []
+    for line in _TABLE.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            verbs, slots, needs, wants, avoids = line.split("\t")
+            table.append(Rule(frozenset(words(verbs)), frozenset(words(slots)), frozenset(words(needs)),
+                              words(wants), words(avoids)))
+    return tuple(table)
+
+
+class Resolver:
+    """Scores the candidates of a pronoun; ``named`` lists the (token, Obj) things among tokens."""
+
+    def __init__(self, lex: Lexicon, named: Callable[[Iterable[Token]], Iterable[tuple[Token, Obj]]]) -> None:
+        self.lex = lex
+        self.named = named
+        self.kinds = functools.lru_cache(maxsize=8192)(self._kinds)
+        self.action_wants = functools.lru_cache(maxsize=2048)(self._action_wants)
+
+    def resolve(self, pronoun: Token, b: _Instr, ante: Obj | None) -> tuple[Obj, ...]:
+        """The thing(s) ``pronoun`` (an object or landmark of instruction ``b``) refers to."""
+        candidates = self.candidates(pronoun, b, ante)
+        if not candidates:
+            return ()
+        plural = pronoun.lower_ == "them"
+        slot = pronoun.head.lower_ if pronoun.dep_ == "pobj" else "object"
+        senses = frozenset(s.name() for s in self.lex.wn.synsets(b.lemma, "v")[:2])
+        preps = frozenset(c.lower_ for c in b.verb.children if c.dep_ in ("prep", "prt"))
+        ruled = [r for r in rules() if (not r.verbs or r.verbs & senses) and slot in r.slots
+                 and (not r.needs or r.needs & preps)]
+        wants = self.action_wants(b.lemma) if slot == "object" and not any(r.verbs for r in ruled) else ()
+
+        def score(c: Candidate) -> float:
+            s = ROLE[c.role] - W_AGE * c.age + (W_LATER if c.role == "landmark" else 0.0)
+            if c.plural is not None and c.plural != plural:
+                s -= W_NUMBER
+            for r in ruled:
+                if r.wants and any(self.misses(o, r.wants) for o in c.objs):
+                    s -= W_WANT
+                if r.avoids and ("content" in r.avoids and c.content or any(self.is_one(o, r.avoids) for o in c.objs)):
+                    s -= W_AVOID
+            if wants and any(self.misses(o, wants) for o in c.objs):
+                s -= W_ACTION
+            return s
+
+        return max(candidates, key=score).objs     # max keeps the first (most recent) of equals
+
+    def candidates(self, pronoun: Token, b: _Instr, ante: Obj | None) -> list[Candidate]:
+        """The things named before ``pronoun``, most recent first (its own instruction's are no
+        candidates: "put a new bag in it" is not the bag)."""
+        found: list[Candidate] = []
+        for age, x in enumerate(reversed(b.earlier)):
+            numbers = self._numbers(x.verb.doc)
+            for _word, objs in reversed(x.preps):
+                found += [Candidate((o,), self._plural(o, numbers), "landmark", age) for o in reversed(objs)]
+            into = any(w in _CONTAINING for w, objs in x.preps if objs)
+            group = tuple(x.objects)
+            if len(group) > 1:
+                found.append(Candidate(group, True, "object", age, into and all(map(self._stuff, group))))
+            found += [Candidate((o,), self._plural(o, numbers), "member" if len(group) > 1 else "object", age,
+                                into and self._stuff(o)) for o in group]
+        # "if you are packing it for lunch, wrap it": a repeated pronoun names what the first did
+        sent = pronoun.sent
+        first = next((t for t in sent if t.lower_ == pronoun.lower_), pronoun)
+        seen = {c.objs[0].noun.lemma for c in found if len(c.objs) == 1}
+        for t, o in self.named(pronoun.doc[sent.start: min(first.i, b.verb.i)]):
+            if o.noun.lemma not in seen:
+                seen.add(o.noun.lemma)
+                age = sum(1 for x in b.earlier if x.verb.doc is pronoun.doc and x.verb.i > t.i)
+                role = "subject" if t.dep_ in ("nsubj", "nsubjpass") else "named"
+                found.append(Candidate((o,), t.tag_ in PLURAL_TAGS, role, age))
+        if ante is not None and ante.noun.lemma not in seen:
+            found.append(Candidate((ante,), None, "object", len(b.earlier) + 1))    # named before all these
+        found = [c for c in found if all(self.lex.physical(o.noun.lemma) or not self.lex.has_noun(o.noun.lemma)
+                                         for o in c.objs)]
+        return sorted(found, key=lambda c: c.age)
+
+    def _kinds(self, lemma: str) -> tuple[tuple[str, ...], frozenset[str]]:
+        """(ontology concepts, WordNet synsets with their hypernyms) of the word's usual physical
+        senses, WordNet's first three in its order ("mug" is a face before it is a drinking mug; a
+        potentiometer is no usual pot)."""
+        mapping = load_mapping()
+        senses = [s for s in self.lex.wn.synsets(lemma, "n") if s.lexname() in PHYSICAL][:3]
+        concepts = (mapping.concept_for_synset(s.name(), wordnet=self.lex.wn) for s in senses)
+        synsets = {h.name() for s in senses for h in [s, *s.closure(lambda x: x.hypernyms())]}
+        return tuple(dict.fromkeys(c for c in concepts if c)), frozenset(synsets)
+
+    @staticmethod
+    def _is_a(concepts: Iterable[str], kinds: Iterable[str]) -> bool:
+        onto = load_ontology()
+        return any(onto.has_class(k) and onto.is_a(c, k) for c in concepts for k in kinds)
+
+    def misses(self, obj: Obj, wants: tuple[str, ...]) -> bool:
+        """The thing is known to the ontology and no sense of it is one of ``wants`` (an unknown
+        thing fits)."""
+        concepts, synsets = self.kinds(obj.noun.lemma)
+        return bool(concepts) and not self._is_a(concepts, wants) and not synsets & set(wants)
+
+    def is_one(self, obj: Obj, kinds: tuple[str, ...]) -> bool:
+        """The thing's first household sense is one of ``kinds``."""
+        return self._is_a(self.kinds(obj.noun.lemma)[0][:1], kinds)
+
+    def _stuff(self, obj: Obj) -> bool:
+        """A measured amount ("3 tablespoons of oil") or a fluid or granular stuff ("the water")."""
+        measured = obj.quantity is not None and obj.quantity.unit != "piece"
+        return measured or self.is_one(obj, _STUFF)
+
+    def _action_wants(self, verb: str) -> tuple[str, ...]:
+        """The ontology's object classes for the action of the verb's first sense (empty: none)."""
+        senses = self.lex.wn.synsets(verb, "v")
+        action = load_mapping().concept_for_synset(senses[0].name(), wordnet=self.lex.wn) if senses else None
+        return load_ontology().preferences(action)[0] if action else ()
+
+    def _numbers(self, doc: Doc) -> dict[str, bool | None]:
+        """Noun lemma -> plural, for the nouns of a parsed piece (None: written both ways)."""
+        numbers: dict[str, bool | None] = {}
+        for t in doc:
+            if t.pos_ in ("NOUN", "PROPN"):
+                lemma, plural = self.lex.noun_lemma(t.lemma_.lower(), t.lower_), t.tag_ in PLURAL_TAGS
+                numbers[lemma] = plural if numbers.get(lemma, plural) == plural else None
+        return numbers
+
+    @staticmethod
+    def _plural(obj: Obj, numbers: dict[str, bool | None]) -> bool | None:
+        if obj.quantity is not None and obj.quantity.unit == "piece" and obj.quantity.value:
+            return obj.quantity.value > 1      # "two slices of toast"
+        return numbers.get(obj.noun.lemma)

@@ -1,0 +1,83 @@
+"""Pronoun resolution (``app/importer/coref.py``) on real spaCy parses, WordNet and the ontology:
+number, recency, role and what the pronoun's verb wants decide between all earlier things.
+
+The sentences are written for these tests (none is from a gold file)."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer import coref
+from app.importer.service import get_importer
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return get_importer().parser
+
+
+def _referent(parser, text, ante=None, at=-1, slot="object"):
+    """The (lemma, coref) pairs the pronoun of instruction ``at`` became, as object or landmark."""
+    ins = parser.parse_step(text, ante).instructions[at]
+    objs = ins.objects if slot == "object" else next(p.objects for p in ins.preps if p.word == slot)
+    return [(o.noun.lemma, o.coref) for o in objs if o.coref]
+
+
+@pytest.mark.parametrize("text, slot, expected", [
+    # selectional fit outweighs the object's role: one fills a container, not the juice
+    ("Pour the juice into a jug and fill it to the top.", "object", ["jug"]),
+    # number: "it" is no group of plates and cups; and one closes what opens
+    ("Put the plates and the cups in the dishwasher and close it.", "object", ["dishwasher"]),
+    # water poured into the kettle is held by it: what is put on the stove is the kettle
+    ("Pour two cups of water into the kettle and put it on the stove.", "object", ["kettle"]),
+    # a plural pronoun takes the whole coordinated group
+    ("Take the forks and the knives out of the drawer and dry them with a towel.", "object", ["fork", "knife"]),
+    # "them" in a gapped clause: the plural eggs, not the bowl
+    ("Put three eggs in the bowl and the spoon next to them.", "next_to", ["egg"]),
+    # a device is what is switched on, not the bread in it, nor the pot on the stove
+    ("Put the bread in the toaster and switch it on.", "object", ["toaster"]),
+    ("Put the pot on the stove and turn it on.", "object", ["stove"]),
+    # "it" is no plural: the tray, though the cups were acted on
+    ("Put the cups on the tray and carry it to the table.", "object", ["tray"]),
+    # a landmark pronoun is never its own instruction's object, and "in it" wants a container
+    ("Take the chicken out of the bag and put the vegetables in it.", "in", ["bag"]),
+    ("Open the oven and put the tray in it.", "in", ["oven"]),
+    # recency and role still win where nothing speaks against them
+    ("Take the cup out of the cupboard and put it on the table.", "object", ["cup"]),
+    ("Pick up the plate and wipe it.", "object", ["plate"]),
+    ("Take the milk out of the fridge and put it on the table.", "object", ["milk"]),   # a carton, no poured stuff
+    ("Melt the chocolate in a bowl and pour it over the cake.", "object", ["chocolate"]),
+    # a thing named ahead of the verb, in a leading clause
+    ("When the cookies are cool, put them in a jar.", "object", ["cookie"]),
+])
+def test_the_pronoun_takes_the_best_scored_candidate(parser, text, slot, expected):
+    assert _referent(parser, text, slot=slot) == [(lemma, True) for lemma in expected]
+
+
+def test_a_leading_clause_is_nearer_than_the_previous_step(parser):
+    before = parser.parse_step("Boil the noodles.")
+    assert _referent(parser, "If you want cheese, sprinkle it over the pasta.", before.antecedent) == [("cheese", True)]
+
+
+def test_the_previous_step_is_the_candidate_when_the_step_names_nothing(parser):
+    before = parser.parse_step("Wash the apples in the sink.")
+    assert _referent(parser, "Dry them with a towel.", before.antecedent) == [("apple", True)]
+
+
+def test_the_referent_keeps_no_amount_of_its_antecedent(parser):
+    (put,) = [i for i in parser.parse_step("Pour 2 cups of water into the pot and set it on the stove.").instructions
+              if i.verb.lemma == "set"]
+    assert [(o.noun.lemma, o.coref, o.quantity) for o in put.objects] == [("pot", True, None)]
+
+
+def test_every_kind_and_verb_of_the_table_is_known_to_the_ontology_or_wordnet():
+    from app.kb.ontology import load_ontology
+    from app.kb.wordnet import get_wordnet
+
+    onto, wn = load_ontology(), get_wordnet()
+    table = coref.rules()
+    assert table, "coref.tsv has rows"
+    for rule in table:
+        for verb in rule.verbs:
+            assert wn.synset(verb).pos() == "v", verb
+        for kind in rule.wants + tuple(k for k in rule.avoids if k != "content"):
+            assert onto.has_class(kind) or wn.synset(kind).pos() == "n", kind

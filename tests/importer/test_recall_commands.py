@@ -1,0 +1,90 @@
+"""Which instructions are robot commands, and which action a complement names: "let the soup
+cool" is cooling, "pat the plates dry" drying, "check whether ..." a check with no object, while
+"relax" and "sit back" are the reader's own rest.  Real spaCy, WordNet, mapping and ontology; the
+sentences are written for these tests (none is from a gold file)."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.service import get_importer
+from app.importer.types import Word
+
+
+@pytest.fixture(scope="module")
+def importer():
+    return get_importer()
+
+
+def _commands(importer, text):
+    return importer.instructions(text)[0]
+
+
+@pytest.mark.parametrize("text, lemma, complement, action", [
+    ("Let the soup cool for ten minutes.", "let", Word("cool", "VERB"), "CoolingFood"),
+    ("Let the tea steep for 4 minutes.", "let", Word("steep", "VERB"), "Steeping"),
+    ("Pat the carrots dry with a towel.", "pat", Word("dry", "ADJ"), "Drying"),
+])
+def test_a_complement_that_is_a_change_names_the_action_of_a_verb_that_names_none(importer, text, lemma, complement, action):
+    (ins,) = _commands(importer, text)
+    assert (ins.verb.lemma, ins.complement, ins.action) == (lemma, complement, action)
+
+
+def test_the_small_clause_of_a_causative_names_the_action_whatever_the_causative_s_sense(importer):
+    """With "on a rack" the causative reads as leaving something as it is; the pie still cools."""
+    _, let = _commands(importer, "Take the pie out of the oven and let it cool on a wire rack.")
+    assert (let.verb.lemma, [o.noun.lemma for o in let.objects], let.action) == ("let", ["pie"], "CoolingFood")
+
+
+def test_a_verb_with_an_action_of_its_own_keeps_it(importer):
+    """"wipe it dry": wiping, with dryness as its result."""
+    (ins,) = _commands(importer, "Wipe the counter dry.")
+    assert ins.complement == Word("dry", "ADJ") and ins.action == "Wiping"
+
+
+def test_a_complement_that_is_no_change_names_no_action(importer):
+    """"let the dough rest": resting is no change the robot brings about (WordNet: verb.contact)."""
+    (ins,) = _commands(importer, "Let the dough rest for an hour.")
+    assert ins.complement == Word("rest", "VERB") and ins.action is None
+
+
+@pytest.mark.parametrize("text", ["Check whether the oven is hot.", "Check if the rice is cooked."])
+def test_checking_an_embedded_question_is_a_command_without_object(importer, text):
+    (ins,) = _commands(importer, text)
+    assert (ins.verb.lemma, ins.objects, ins.action) == ("check", (), "CheckingWhetherConditionObtains")
+
+
+@pytest.mark.parametrize("text", ["Remember that the oven is hot.", "Decide whether you want a second cup."])
+def test_a_mental_verb_with_a_clause_is_still_no_command(importer, text):
+    assert _commands(importer, text) == ()
+
+
+@pytest.mark.parametrize("text", ["Relax.", "Sit back and relax.", "Finally, sit back.", "Stretch your legs."])
+def test_a_bare_verb_of_the_reader_s_own_body_is_no_command(importer, text):
+    assert _commands(importer, text) == ()
+
+
+@pytest.mark.parametrize("text, action", [("Sleep.", "Sleeping"), ("Brush your teeth.", "TeethCleaning")])
+def test_a_body_verb_that_names_an_action_stays(importer, text, action):
+    """WordNet files "sleep" and "brush" (the teeth) with the body verbs; the ontology has them."""
+    (ins,) = _commands(importer, text)
+    assert ins.action == action
+
+
+def test_a_paper_thing_filed_with_communication_is_a_thing(importer):
+    """WordNet files "receipt" under noun.communication, the ontology has it as a paper object."""
+    (ins,) = _commands(importer, "Throw the old receipts away.")
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("throw_away", ["receipt"])
+
+
+def test_an_abstract_object_still_makes_no_command(importer):
+    assert _commands(importer, "Take your time.") == ()
+
+
+@pytest.mark.parametrize("text", ["Treat yourself to a slice of cake.", "Give yourself a pat on the back."])
+def test_the_reader_as_the_object_makes_no_robot_command(importer, text):
+    assert _commands(importer, text) == ()
+
+
+def test_the_reader_as_beneficiary_of_an_action_on_a_thing_keeps_the_command(importer):
+    (ins,) = _commands(importer, "Pour yourself a glass of water.")
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("pour", ["water"])

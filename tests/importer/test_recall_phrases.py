@@ -1,0 +1,101 @@
+"""The verb phrase where the small spaCy model misattaches its parts: particles behind the object,
+a modifier read as the object's head, phrases hung on measured or contained stuff, an adverb read
+as a landmark, places that say which fixed thing is meant, time windows and frequencies.  Real
+spaCy, real WordNet; the sentences are written for these tests (none is from a gold file)."""
+from __future__ import annotations
+
+import pytest
+
+from app.importer.service import get_importer
+
+
+@pytest.fixture(scope="module")
+def parse():
+    parser = get_importer().parser
+    return lambda text: parser.parse_step(text).instructions
+
+
+def _core(ins):
+    return (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects),
+            frozenset((p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Plug the kettle back in.", ("plug_in", ("kettle",), frozenset())),          # "back" between
+    ("Switch the kettle back on.", ("switch_on", ("kettle",), frozenset())),
+    ("Hang the jacket back up.", ("hang_up", ("jacket",), frozenset())),
+    ("Put the cups back in the cupboard.", ("put_back", ("cup",), frozenset({("in", ("cupboard",))}))),
+])
+def test_a_particle_behind_the_object_and_another_particle_joins_when_wordnet_has_the_verb(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+def test_a_modifier_the_parser_made_the_head_of_the_object_is_no_object(parse):
+    """"a cast iron/dobj frying pan/acl": the compound behind is the thing put on the burner."""
+    (ins,) = parse("Put a nonstick frying pan on the burner.")
+    assert _core(ins) == ("put", ("frying_pan",), frozenset({("on", ("burner",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Mix 1 cup of flour with 1 cup of water in a bowl.",
+     ("mix", ("flour",), frozenset({("with", ("water",)), ("in", ("bowl",))}))),
+    ("Put a bag of rice on the top shelf.", ("put", ("bag",), frozenset({("on", ("shelf",))}))),
+    ("Set a jar of honey at the back of the tray.", ("set", ("jar",), frozenset({("at", ("back",))}))),
+])
+def test_phrases_hung_on_measured_or_contained_stuff_are_the_action_s(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text", ["Cut the apple in half lengthwise.", "Slice the bagel in half horizontally."])
+def test_an_adverb_behind_the_landmark_is_no_landmark(parse, text):
+    (ins,) = parse(text)
+    assert ("in", ("half",)) in _core(ins)[2]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Mop the kitchen and the floor behind the door.", ("mop", ("kitchen", "floor"), frozenset())),
+    ("Vacuum the floor under the bed.", ("vacuum", ("floor",), frozenset())),
+    ("Scrub the sink under the window.", ("scrub", ("sink",), frozenset())),
+])
+def test_a_static_place_behind_a_fixed_thing_says_which_thing(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+    assert ins.objects[-1].preps     # the place is kept on the object
+
+
+@pytest.mark.parametrize("text, place", [
+    ("Put the vase under the window.", ("under", ("window",))),        # a verb that takes a place
+    ("Rinse the cups and the plates under the tap.", ("under", ("tap",))),   # cups are no fixed things
+])
+def test_a_place_of_a_movable_thing_or_of_a_placing_verb_stays_the_action_s(parse, text, place):
+    (ins,) = parse(text)
+    assert place in _core(ins)[2]
+
+
+def test_a_time_window_is_the_instruction_s_time(parse):
+    (ins,) = parse("Stir the sauce during the last 5 minutes.")
+    assert ins.time is not None and (ins.time.value, ins.time.unit) == (5.0, "minute")
+
+
+@pytest.mark.parametrize("text", ["Stir the soup every few minutes.",
+                                  "Shake the basket gently every few minutes so the fries cook evenly."])
+def test_how_often_is_no_duration(parse, text):
+    (ins,) = parse(text)
+    assert ins.time is None
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Move the stool away from the stove.", ("move", ("stool",), frozenset({("away_from", ("stove",))}))),
+    ("Keep the towel away from the burner.", ("keep", ("towel",), frozenset({("away_from", ("burner",))}))),
+])
+def test_an_adverb_with_its_preposition_is_one_preposition_not_a_particle(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+def test_a_bare_noun_the_tagger_took_for_an_adverb_is_the_object(parse):
+    """"Preheat oven/RB to 220 degrees C": recipes drop the article; "oven" is nothing but a noun."""
+    (ins,) = parse("Preheat oven to 220 degrees C.")
+    assert _core(ins)[:2] == ("preheat", ("oven",))
