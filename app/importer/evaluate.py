@@ -16,7 +16,7 @@ import json
 from collections import Counter
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Iterable, Mapping
+from typing import Callable, Iterable, Mapping
 
 from app.importer.errors import ImporterError
 from app.importer.types import Instr
@@ -127,21 +127,31 @@ class ImportReport:
         return out
 
 
-def read_gold(path: str | Path) -> list[dict]:
+def read_json_lines(path: str | Path, kind: str, check: Callable[[dict], object], error: type[ImporterError],
+                    limit: int | None = None) -> list[dict]:
+    """The records of a JSON Lines file in order (at most ``limit``); ``check`` raises KeyError/TypeError/
+    ValueError on a record that is not a ``kind``, reported as ``error`` with file and line."""
     records = []
     try:
         lines = Path(path).read_text(encoding="utf-8").splitlines()
     except OSError as exc:
-        raise GoldFormatError(f"cannot read gold file {path}: {exc}") from exc
+        raise error(f"cannot read {kind} file {path}: {exc}") from exc
     for n, line in enumerate(lines, start=1):
         if not line.strip():
             continue
         try:
             r = json.loads(line)
-            r["howto"], r["text"], r["instructions"]  # noqa: B018 - required fields
+            check(r)
         except (ValueError, KeyError, TypeError) as exc:
-            raise GoldFormatError(f"{path}:{n}: not a gold record ({exc})") from exc
+            raise error(f"{path}:{n}: not a {kind} record ({exc})") from exc
         records.append(r)
+        if limit is not None and len(records) >= limit:
+            break
+    return records
+
+
+def read_gold(path: str | Path) -> list[dict]:
+    records = read_json_lines(path, "gold", lambda r: (r["howto"], r["text"], r["instructions"]), GoldFormatError)
     if not records:
         raise GoldFormatError(f"{path}: no gold records")
     return records

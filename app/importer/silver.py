@@ -19,7 +19,6 @@ as its title (how ``cogito import`` reads a text file).
 """
 from __future__ import annotations
 
-import json
 import re
 from collections import Counter
 from dataclasses import dataclass, field
@@ -27,6 +26,7 @@ from pathlib import Path
 from typing import Iterable
 
 from app.importer.errors import ImporterError
+from app.importer.evaluate import read_json_lines
 
 GENERIC_ACTIONS = frozenset({"Event", "PurposefulAction", "ActionOnObject"})
 _PROGRAM_OBJECT = re.compile(r"<([^<>]+)>")
@@ -73,26 +73,14 @@ class SilverReport:
         }
 
 
+def _check_program(r: dict) -> None:
+    if not isinstance(r["description"], str) or not isinstance(r["program"], list):
+        raise TypeError("description must be text and program a list")
+
+
 def read_programs(path: str | Path, limit: int | None = None) -> list[dict]:
     """The records of a VirtualHome JSON Lines file (at most ``limit``), in file order."""
-    records = []
-    try:
-        lines = Path(path).read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise SilverFormatError(f"cannot read VirtualHome file {path}: {exc}") from exc
-    for n, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
-        try:
-            r = json.loads(line)
-            if not isinstance(r["description"], str) or not isinstance(r["program"], list):
-                raise TypeError("description must be text and program a list")
-        except (ValueError, KeyError, TypeError) as exc:
-            raise SilverFormatError(f"{path}:{n}: not a VirtualHome record ({exc})") from exc
-        records.append(r)
-        if limit is not None and len(records) >= limit:
-            break
-    return records
+    return read_json_lines(path, "VirtualHome", _check_program, SilverFormatError, limit)
 
 
 def program_objects(program: Iterable[str]) -> list[str]:

@@ -132,3 +132,18 @@ def shared_html() -> Path:
     if not SHARED_HTML.is_dir():
         pytest.skip(f"shared real pages not found at {SHARED_HTML} (fresh clone without ../shared)")
     return SHARED_HTML
+
+
+@pytest.fixture(scope="session")
+def parse():
+    """The shipped importer's semantic parser: step text -> its ``Instr`` list."""
+    from app.importer.service import get_importer
+
+    parser = get_importer().parser
+    return lambda text: parser.parse_step(text).instructions
+
+
+def core(ins):
+    """An instruction's core as the gold scoring compares it: verb, objects, (prep, landmarks)."""
+    return (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects),
+            frozenset((p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps))

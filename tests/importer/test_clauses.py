@@ -6,18 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from app.importer.service import get_importer
-
-
-@pytest.fixture(scope="module")
-def parse():
-    parser = get_importer().parser
-    return lambda text: parser.parse_step(text).instructions
-
-
-def _core(ins):
-    return (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects),
-            frozenset((p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps))
+from .conftest import core as _core
 
 
 def _cores(instructions):

@@ -8,16 +8,7 @@ import pytest
 
 from app.importer.service import StepText, get_importer
 
-
-@pytest.fixture(scope="module")
-def parse():
-    parser = get_importer().parser
-    return lambda text: parser.parse_step(text).instructions
-
-
-def _core(ins):
-    return (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects),
-            {(p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps})
+from .conftest import core as _core
 
 
 def test_a_plural_noun_is_read_as_the_physical_thing(parse):
