@@ -141,6 +141,8 @@ def read_json_lines(path: str | Path, kind: str, check: Callable[[dict], object]
             continue
         try:
             r = json.loads(line)
+            if not isinstance(r, dict):
+                raise TypeError(f"expected a JSON object, got {type(r).__name__}")
             check(r)
         except (ValueError, KeyError, TypeError) as exc:
             raise error(f"{path}:{n}: not a {kind} record ({exc})") from exc
