@@ -27,6 +27,7 @@ from spacy.tokens import Doc, Span, Token
 from app.importer import quantity as Q
 from app.importer import syntax as S
 from app.importer.verbs import NARRATORS
+from app.importer.articles import Articled, articled
 from app.importer.prepare import prepare_doc
 
 if TYPE_CHECKING:
@@ -91,8 +92,18 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         return ante
     trial = list(built)
     found = _parse(parser, sent, delta, trial, ante)
+    stated = _statement(sent, parser.lex)
+    if not stated:
+        # the same sentence with the articles a telegraphic command dropped: of two readings of its
+        # commands, the better-grounded one
+        variant = articled(parser.nlp, parser.lex, sent.doc.text[sent.start_char:sent.end_char])
+        alt = list(built)
+        alt_found = _parse_articled(parser, variant, "", delta + sent.start_char, alt, ante) if variant.inserted else None
+        if alt_found is not None and len(alt) == len(trial) and \
+                _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
+            trial, found = alt, alt_found
     verb = initial_verb(sent, parser.lex)
-    if verb is None or any(b.verb.doc is sent.doc and b.verb.i == verb.i for b in trial[len(built):]):
+    if verb is None or any(b.offset == delta + verb.idx for b in trial[len(built):]):
         built[:] = trial
         return found
     # the command the sentence opens with was missed: parse it again behind the imperative cue
@@ -103,14 +114,65 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
     rdelta = delta + verb.idx - len(PROMPT)
     for s in _piece_sents(parser, PROMPT + rest[0].lower() + rest[1:], prompt=True):
         again = _parse(parser, s, rdelta, retry, again)
-    head = next((b for b in retry[len(built):] if b.verb.idx == len(PROMPT)), None)
-    # a bare command from a longer sentence is a statement the cue bent ("Drain cleaners can damage pipes")
-    if head is not None and (head.objects or head.preps or head.time or all(
-            t.pos_ in ("ADV", "PUNCT", "SPACE") for t in head.verb.doc[head.verb.i + 1:])):
+    if _accepted(retry[len(built):]):
         built[:] = retry
         return again
+    # a telegraphic command ("Place used bulb in trash can"): parse it with its articles restored
+    # (not a statement with a modal; and the command must act on a thing: "Butter gives the egg a
+    # richer flavor" is no buttering of "gives")
+    variant = articled(parser.nlp, parser.lex, rest[0].lower() + rest[1:])
+    if variant.inserted and not stated:
+        retry = list(built)
+        again = _parse_articled(parser, variant, PROMPT, rdelta, retry,
+                                parser.objects.mentioned(sent.doc[sent.start:verb.i]) or ante)
+        if _accepted(retry[len(built):], physical=parser.lex.physical):
+            built[:] = retry
+            return again
     built[:] = trial
     return found
+
+
+def _statement(sent: Span, lex) -> bool:
+    """The sentence states, with a modal ("Glass shelves can crack ...") or a verb in the third
+    person behind its subject ("Dust collects on open shelves"; but "Place/NN utensils/VBZ on
+    table": no verb has the form "utensils")."""
+    return any(t.tag_ == "MD" or t.tag_ == "VBZ" and t.dep_ == "ROOT" and t.is_alpha and lex.inflected_verb(t.lower_)
+               and any(c.dep_ == "nsubj" and c.i < t.i for c in t.children) for t in sent)
+
+
+def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],
+                    ante: Obj | None) -> Obj | None:
+    """Parse ``prompt`` + the text with restored articles; offsets point into the text without them
+    (``delta`` is where the prompted text would start in the step's text)."""
+    n = len(built)
+    for s in _piece_sents(parser, prompt + variant.text, prompt=bool(prompt)):
+        ante = _parse(parser, s, 0, built, ante)
+    for b in built[n:]:
+        b.offset = delta + len(prompt) + variant.original_offset(b.offset - len(prompt))
+        b.delta = delta
+    return ante
+
+
+def _grounding(found: list[_Instr], physical) -> tuple[int, int]:
+    """How well a parse's commands are grounded: their objects and landmarks that are things,
+    then (fewer is better) those that are not."""
+    words = [o.noun.lemma for b in found for o in [*b.objects, *(o for _, objs in b.preps for o in objs)]]
+    things = sum(1 for w in words if physical(w))
+    return things, things - len(words)
+
+
+def _accepted(found: list[_Instr], physical=None) -> bool:
+    """A second parse behind the cue found the command it opens with.  A bare command from a
+    longer sentence is a statement the cue bent ("Drain cleaners can damage pipes").  With
+    ``physical``, the command must act on or at a thing."""
+    head = next((b for b in found if b.verb.idx == len(PROMPT)), None)
+    if head is None:
+        return False
+    if physical is not None:
+        words = [o.noun.lemma for o in head.objects] + [o.noun.lemma for _, objs in head.preps for o in objs]
+        return any(physical(w) for w in words)
+    return bool(head.objects or head.preps or head.time or all(
+        t.pos_ in ("ADV", "PUNCT", "SPACE") for t in head.verb.doc[head.verb.i + 1:]))
 
 
 def _parse(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr], ante: Obj | None) -> Obj | None:

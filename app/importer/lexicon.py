@@ -124,6 +124,14 @@ class Lexicon:
         """WordNet knows the word as a noun and as nothing else ("oven", not "well" or "back")."""
         return word.isalpha() and bool(self.wn.synsets(word, "n")) and not any(self.wn.synsets(word, pos) for pos in "vars")
 
+    def inflected_verb(self, word: str) -> bool:
+        """An inflected form of a verb ("collects", "gives")."""
+        base = self.wn.morphy(word, "v")
+        return base is not None and base != word
+
+    def has_adverb(self, word: str) -> bool:
+        return bool(self.wn.synsets(word, "r"))
+
     def has_adjective(self, word: str) -> bool:
         return bool(self.wn.synsets(word, "a") or self.wn.synsets(word, "s"))
 

@@ -29,6 +29,7 @@ import math
 import re
 from dataclasses import replace
 
+from app.importer.lexicon import PHYSICAL
 from app.importer.sense_context import ContextModel, context_words
 from app.importer.sense_counts import COUNTS_PATH, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
@@ -284,6 +285,9 @@ class SenseDisambiguator:
         spec = self.onto.preposition(p.word)
         return spec is not None and spec.kind in ("goal", "destination", "level")
 
+    def _touchable(self, lemma: str) -> bool:
+        return any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
+
     def _household_thing(self, concept: str | None) -> bool:
         return concept is not None and self.onto.has_class(concept) and self.onto.is_a(concept, "HouseholdObject")
 
@@ -297,8 +301,10 @@ class SenseDisambiguator:
         mapped = any(self._action_concept(c, ins.verb.lemma) for c in ins.verb.candidates[:3])
         bare = not (ins.objects or ins.preps or ins.time or ins.quantities)
         if ins.objects and not ins.preps and all(self._abstract(o.noun.synset) and not self._household_thing(o.noun.concept)
-                                                 for o in ins.objects):
-            return False    # "have fun cooking", "take your time": no action on no thing (a receipt is one)
+                                                 and not self._touchable(o.noun.lemma) for o in ins.objects):
+            # "have fun cooking", "take your time": no action on no thing (a receipt is one, and so is
+            # a centerpiece, whose first sense is "the most important feature")
+            return False
         if bare and ins.complement is not None and mapped:
             return True     # "check if the potatoes are done": what is checked is the clause
         if lexname == "verb.body" and not mapped:
