@@ -71,8 +71,14 @@ def _slot(tokens, k: int, words, lex: Lexicon) -> bool:
     prev = tokens[k - 1].lower_
     if k == 1 and lex.is_base_verb(prev) or prev in words["preposition"]:
         return True
-    if prev == "to":    # "to right of" (but not "to taste", "to a boil": no article before those)
-        return k + 1 < len(tokens) and tokens[k + 1].lower_ == "of"
+    if prev == "to":
+        # "to right of"; "to bowl" where the word is mostly a noun and no object follows it (not the
+        # infinitive of "to remove stubborn dirt", "allow it to rest")
+        if k + 1 < len(tokens) and tokens[k + 1].lower_ == "of":
+            return True
+        after = tokens[k + 1] if k + 1 < len(tokens) else None
+        return lex.mostly_noun(tokens[k].lower_) and (after is None or not after.is_alpha or after.lower_ in words["preposition"]
+                                                      or after.lower_ in words["connector"])
     if prev == "of" and k >= 3:     # the landmark of a complex preposition: "to the left of plate"
         before = [t.lower_ for t in tokens[max(0, k - 4):k]]
         return any(lex.complex_preposition(" ".join(before[i:])) for i in range(len(before) - 2))
@@ -93,4 +99,5 @@ def _bare_noun(tokens, k: int, words, lex: Lexicon) -> bool:
         return False
     if lex.has_adverb(low):
         return False    # "stir well", "bring home": an adverb, no noun phrase
-    return lex.has_noun(low) or lex.has_adjective(low)
+    # a participle opens a noun phrase too: "in preheated oven", "add melted butter"
+    return lex.has_noun(low) or lex.has_adjective(low) or low.endswith("ed") and lex.inflected_verb(low)

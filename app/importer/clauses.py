@@ -97,11 +97,12 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         # the same sentence with the articles a telegraphic command dropped: of two readings of its
         # commands, the better-grounded one
         variant = articled(parser.nlp, parser.lex, sent.doc.text[sent.start_char:sent.end_char])
-        alt = list(built)
-        alt_found = _parse_articled(parser, variant, "", delta + sent.start_char, alt, ante) if variant.inserted else None
-        if alt_found is not None and len(alt) == len(trial) and \
-                _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
-            trial, found = alt, alt_found
+        if variant.inserted:
+            alt = list(built)
+            alt_found = _parse_articled(parser, variant, "", delta + sent.start_char, alt, ante)
+            if len(alt) == len(trial) and \
+                    _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
+                trial, found = alt, alt_found
     verb = initial_verb(sent, parser.lex)
     if verb is None or any(b.offset == delta + verb.idx for b in trial[len(built):]):
         built[:] = trial
@@ -153,12 +154,10 @@ def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delt
     return ante
 
 
-def _grounding(found: list[_Instr], physical) -> tuple[int, int]:
-    """How well a parse's commands are grounded: their objects and landmarks that are things,
-    then (fewer is better) those that are not."""
+def _grounding(found: list[_Instr], physical) -> int:
+    """How well a parse's commands are grounded: their objects and landmarks that are things."""
     words = [o.noun.lemma for b in found for o in [*b.objects, *(o for _, objs in b.preps for o in objs)]]
-    things = sum(1 for w in words if physical(w))
-    return things, things - len(words)
+    return sum(1 for w in words if physical(w))
 
 
 def _accepted(found: list[_Instr], physical=None) -> bool:

@@ -121,7 +121,8 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
 
 def complement_action(ontology, ins: Instr) -> str | None:
     """The action a complement names: the first of the word's three most frequent WordNet verb
-    senses that is a change of state (``verb.change``) and maps to an action concept.  The verb of a
+    senses that is a change of state or a making (``verb.change``, ``verb.creation``: "let the fish
+    cook") and maps to an action concept.  The verb of a
     causative's small clause names the action whatever the causative's sense ("let the syrup cool"
     is cooling: "let" only lets it happen); a resulting state only where the verb names none ("pat
     the potatoes dry" is drying, "wipe it dry" wiping).  A complement that is no change ("let the
@@ -133,7 +134,7 @@ def complement_action(ontology, ins: Instr) -> str | None:
 
     mapping = load_mapping()
     for sense in get_wordnet().synsets(ins.complement.lemma, "v")[:3]:
-        if sense.lexname() != "verb.change":
+        if sense.lexname() not in ("verb.change", "verb.creation"):
             continue
         for concept in mapping.concepts_for_synset(sense.name()):
             if ontology.has_class(concept) and ontology.is_action(concept):

@@ -19,6 +19,10 @@ PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.obje
 _MENTAL_NOUNS = frozenset({"noun.cognition", "noun.feeling", "noun.motive", "noun.communication"})
 _PLACELESS_VERBS = frozenset({"verb.change", "verb.cognition", "verb.perception", "verb.consumption",
                               "verb.social", "verb.communication", "verb.emotion", "verb.competition"})
+# verbs of seeking or perceiving: their "for" phrase names what is sought ("look for a ripe one",
+# "check for steam"); any other verb's is a purpose ("for extra flavor", "for a fun twist")
+_SEEKING = frozenset({"search.v.01", "search.v.02", "look.v.01", "look.v.02", "perceive.v.01", "check.v.01",
+                      "examine.v.02", "feel.v.03", "smell.v.01", "listen.v.01", "watch.v.01"})
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 
 
@@ -45,6 +49,7 @@ class Lexicon:
         self.wn = wordnet
         self.has_verb = functools.lru_cache(maxsize=8192)(self._has_verb)
         self.has_noun = functools.lru_cache(maxsize=8192)(self._has_noun)
+        self.seeks = functools.lru_cache(maxsize=4096)(self._seeks)
         self.noun_lemma = functools.lru_cache(maxsize=8192)(self._noun_lemma)
         self.verb_lemma = functools.lru_cache(maxsize=8192)(self._verb_lemma)
         self.is_base_verb = functools.lru_cache(maxsize=8192)(self._is_base_verb)
@@ -123,6 +128,23 @@ class Lexicon:
     def only_noun(self, word: str) -> bool:
         """WordNet knows the word as a noun and as nothing else ("oven", not "well" or "back")."""
         return word.isalpha() and bool(self.wn.synsets(word, "n")) and not any(self.wn.synsets(word, pos) for pos in "vars")
+
+    def _seeks(self, lemma: str) -> bool:
+        """One of the verb's three first senses is (a kind of) seeking or perceiving."""
+        return any({h.name() for h in [s, *s.closure(lambda x: x.hypernyms())]} & _SEEKING
+                   for s in self.wn.synsets(lemma, "v")[:3])
+
+    def mostly_noun(self, word: str) -> bool:
+        """WordNet's tagged-corpus counts use the word at least twice as often as a noun as as a
+        verb ("bowl", "table", "heat"; not "rest", "test", "place"), or it is no verb at all."""
+        def count(pos: str) -> int:
+            return sum(lemma.count() for s in self.wn.synsets(word, pos) for lemma in s.lemmas() if lemma.name().lower() == word)
+        if not self.has_noun(word):
+            return False
+        if not self.is_base_verb(word):
+            return True
+        nouns = count("n")
+        return nouns > 0 and nouns >= 2 * count("v")
 
     def inflected_verb(self, word: str) -> bool:
         """An inflected form of a verb ("collects", "gives")."""

@@ -25,6 +25,13 @@ class ObjectBuilder:
         self.lex = lexicon
         self.coref = Resolver(lexicon, self.named)
 
+    def _misread_noun(self, tok: Token) -> bool:
+        """A noun the tagger took for a verb where only a noun can stand: "in preheated oven/VBN",
+        "with Mozzarella and Fontina cheeses/VBZ" (but "for cooking/VBG" is an activity)."""
+        if tok.pos_ != "VERB" or tok.tag_ == "VBG" or not self.lex.has_noun(tok.lower_):
+            return False
+        return tok.dep_ == "pobj" or tok.dep_ == "dobj" and not self.lex.has_verb(tok.lower_)
+
     def build(self, tok: Token, ante: Obj | None, depth: int = 0) -> tuple[Obj | None, set[int]]:
         """``Obj(noun, adjectives, preps, quantity)`` for a noun token, following "400 ml of milk"."""
         if tok.lower_ in PRONOUNS:
@@ -38,6 +45,7 @@ class ObjectBuilder:
             if below is not None or not self.lex.has_noun(tok.lemma_.lower()):
                 return self.build(below, ante, depth + 1) if below is not None else (None, set())
         if Q.glued(tok) is None and (tok.pos_ in ("PRON", "DET", "VERB", "AUX", "ADP", "SCONJ", "PUNCT", "NUM", "X", "SYM")
+                                     and not self._misread_noun(tok)
                                      or not _WORDLIKE.fullmatch(tok.text) or depth > 4):
             head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
             if head is None:

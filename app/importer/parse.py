@@ -145,6 +145,7 @@ class SemanticParser:
         # ("keep it away/advmod from the edge": the head of a complex preposition is none)
         particles = [c for c in verb.children if (c.dep_ == "prt" or c.dep_ == "advmod" and c.lower_ in S.PARTICLE_ADVERBS)
                      and S.after_verb_or_object(verb, c) and not S.heads_complex_preposition(c, self.lex)
+                     and not any(S.absolute_with(w) for w in verb.children if w.dep_ == "prep" and w.i < c.i)
                      or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
                          and self.lex.has_verb(f"{lemma}_{c.lower_}"))]    # "turn the grill on"
         for prt in particles:
@@ -228,7 +229,8 @@ class SemanticParser:
                 amount = measured or any(Q.count_of(c) for c in pobjs)
                 stuff = bool(pobjs) and all(self.lex.is_substance(c.lemma_.lower()) and any(
                     d.lower_ == "the" for d in c.children) for c in pobjs)     # "stir in the cheese", not "soak in water"
-                if (p.lower_ in _PARTICLE_PREPS and self.lex.has_verb(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
+                if (p.lower_ in _PARTICLE_PREPS and self.lex.has_verb(phrasal)) or (
+                        p.lower_ == "for" and self.lex.has_verb(phrasal) and self.lex.seeks(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff):
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a
@@ -308,6 +310,8 @@ class SemanticParser:
             b.objects[-1] = replace(b.objects[-1], preps=b.objects[-1].preps + (Prep(word, objs),))
 
     def add_prep(self, b: _Instr, p: Token, ante: Obj | None) -> None:
+        if S.absolute_with(p):
+            return      # "with the skin side down", "with the lid on"
         word, landmarks, kind = S.prep_parts(p, self.lex)
         landmarks = S.outside(landmarks, b.skip)
         if word == "during" and landmarks and b.time is None:
@@ -334,6 +338,8 @@ class SemanticParser:
                 b.quantity_tokens |= qtoks
                 if obj.quantity is not None and obj.quantity.unit != "piece":   # "with a pinch of soda", not "on one side"
                     b.quantities.append(obj.quantity)
+        if objs and word == "for" and not self.lex.seeks(b.lemma):
+            return      # "season it for extra flavor": a purpose, no place ("check for steam" seeks it)
         if objs:
             b.preps.append((word, objs))
             b.last_arg = (landmarks[0].i, objs)

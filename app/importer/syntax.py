@@ -20,6 +20,8 @@ STATIC_PREPS = {"under", "beneath", "below", "underneath", "behind", "inside", "
 SPATIAL_PREPS = GOAL_PREPS | LOCATIVE_PREPS | NEXT_HEADS | {"into", "onto", "over", "above", "below", "beside", "from",
                                                           "off", "out", "outside", "underneath", "between", "across"}
 PARTICLE_ADVERBS = {"back", "away", "aside", "out", "up", "down", "over", "off", "in", "on"}   # "turn it back on"
+# "with the skin side down", "with the lid on": a state of the thing named, no instrument or partner
+ABSOLUTE_STATES = {"down", "up", "open", "closed", "shut", "off", "on", "facing", "out", "inside"}
 STUFF_PREPS = SPATIAL_PREPS | {"with"}     # phrases a measured or contained stuff hands to its action
 
 
@@ -316,3 +318,16 @@ def _parallel(a: Token, b: Token) -> bool:
 def outside(tokens: list[Token], stop: set[int]) -> list[Token]:
     """The tokens that are not in (nor under) a token of ``stop``."""
     return [t for t in tokens if t.i not in stop and not any(a.i in stop for a in t.ancestors)]
+
+
+def absolute_with(p: Token) -> bool:
+    """"with the skin side down": the phrase says how the thing lies, the word right after its
+    noun naming the state (and no landmark of its own)."""
+    if p.lower_ != "with":
+        return False
+    pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
+    doc = pobj.doc if pobj is not None else None
+    if pobj is None or pobj.i + 1 >= len(doc) or doc[pobj.i + 1].lower_ not in ABSOLUTE_STATES:
+        return False
+    after = doc[pobj.i + 2] if pobj.i + 2 < len(doc) else None     # "with the sauce on the side" is a place
+    return after is None or not after.is_alpha or after.pos_ in ("CCONJ", "SCONJ", "ADP", "ADV")

@@ -82,3 +82,16 @@ def test_a_command_that_was_not_recognized_is_reported(importer):
     formal = importer.import_steps("T", [StepText("Put the cup on the table."),
                                          StepText("Make sure the pan is hot.")])
     assert [(f.kind, f.step_index) for f in formal.failures] == [("not_recognized", 2)]
+
+
+@pytest.mark.parametrize("text, concept", [
+    ("Heat up the grill.", "Preheating"),              # a heating device, no food: getting it hot
+    ("Heat the oil in a skillet.", "HeatingFood"),
+    ("Store the leftovers in the fridge.", "Storing"),  # storing stays storing; a plain putting is refined
+    ("Put the leftovers in the fridge.", "PuttingIntoARefrigerator"),
+    ("Cover the grill.", "ClosingSomething"),
+    ("Let the fish cook.", "CookingFood"),             # the small clause's verb of making names the action
+])
+def test_objects_and_complements_refine_the_action(importer, text, concept):
+    (action,) = _one(importer, text).actions
+    assert action.concept == concept

@@ -88,3 +88,41 @@ def test_a_bare_noun_the_tagger_took_for_an_adverb_is_the_object(parse):
     """"Preheat oven/RB to 220 degrees C": recipes drop the article; "oven" is nothing but a noun."""
     (ins,) = parse("Preheat oven to 220 degrees C.")
     assert _core(ins)[:2] == ("preheat", ("oven",))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Season the fish with salt for extra flavor.", ("season", ("fish",), frozenset({("with", ("salt",))}))),
+    ("Make a sauce for a savory dish.", ("make", ("sauce",), frozenset())),
+    # a verb of seeking keeps what it seeks, or is the phrasal verb WordNet has
+    ("Check the pot for steam.", ("check", ("pot",), frozenset({("for", ("steam",))}))),
+    ("Look for a ripe avocado.", ("look_for", ("avocado",), frozenset())),
+])
+def test_a_for_phrase_is_a_purpose_unless_the_verb_seeks_it(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Place the fish on the grill with the skin side down.", ("place", ("fish",), frozenset({("on", ("grill",))}))),
+    ("Put the steaks on the tray with the fat side up.", ("put", ("steak",), frozenset({("on", ("tray",))}))),
+    ("Serve the fish with the sauce on the side.",
+     ("serve", ("fish",), frozenset({("with", ("sauce",)), ("on", ("side",))}))),
+])
+def test_with_and_a_state_is_how_the_thing_lies_not_an_instrument(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Bake in a preheated oven for 10 minutes.", ("bake", (), frozenset({("in", ("oven",))}))),
+    ("Sprinkle the pizzas with Mozzarella and Fontina cheeses.", ("sprinkle", ("pizza",), frozenset({("with", ("cheese",))}))),
+])
+def test_a_noun_the_tagger_took_for_a_verb_is_still_the_landmark(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+def test_a_pat_of_butter_is_an_amount_of_butter(parse):
+    (ins,) = parse("Melt a small pat of butter on the griddle.")
+    assert _core(ins) == ("melt", ("butter",), frozenset({("on", ("griddle",))}))
+    assert [(q.value, q.unit) for q in ins.quantities] == [(1, "pat")]

@@ -601,7 +601,8 @@ refinements:
   - {from: [ArrangingObjects], to: SettingATable, object_is_a: [Table-PieceOfFurniture], exact: true}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher]}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, object_is_a: [Dishwasher]}
-  - {from: [PuttingSomethingSomewhere], to: PuttingIntoARefrigerator, goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer]}
+  # (storing in the fridge stays Storing: only a plain putting is refined)
+  - {from: [PuttingSomethingSomewhere], exact: true, to: PuttingIntoARefrigerator, goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer]}
   - {from: [TurningOnPoweredDevice], to: TurningOnHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
   - {from: [TurningOffPoweredDevice], to: TurningOffHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
   - {from: [TurningOnPoweredDevice], to: TurningOnWater, object_is_a: [Tap-FlowControlDevice, Water]}
@@ -612,7 +613,7 @@ refinements:
   - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice]}
   - {from: [CookingFood], to: BoilingFood, goal_is_a: [Water]}
   - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_is_a: [FoodOrDrinkOrIngredient, Plant, PlantPart, Soil, Dirtiness, FurniturePiece, SurfaceRegion-Tangible, Surface-Household]}
-  - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container]}
+  - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container, Grill-Cooking]}
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion, Bread-Slice]}
   - {from: [Drying], to: DryingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
   - {from: [Cleaning, Washing], exact: true, to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
@@ -621,6 +622,9 @@ refinements:
   - {from: [Freezing], exact: true, to: FreezingFood, object_is_a: [FoodOrDrinkOrIngredient]}
   - {from: [Melting], exact: true, to: MeltingFood, object_is_a: [FoodOrDrinkOrIngredient]}
   - {from: [HeatingProcess], exact: true, to: HeatingFood, object_is_a: [FoodOrDrinkOrIngredient]}
+  # heating an oven or a grill (no food) is getting it hot for what is cooked on it
+  - {from: [HeatingFood, HeatingProcess], exact: true, to: PreheatOven, object_is_a: [Oven]}
+  - {from: [HeatingFood, HeatingProcess], exact: true, to: Preheating, object_is_a: [HeatingDevice]}
   - {from: [Preheating], exact: true, to: PreheatOven, object_is_a: [Oven]}
   - {from: [ThrowingAnObject], to: ThrowingSomethingAway, goal_is_a: [TrashContainer, WasteBasket, Garbage]}
   - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel]}
