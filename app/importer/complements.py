@@ -24,6 +24,7 @@ from app.importer.types import Word
 CAUSATIVES = {"let", "allow", "leave", "have", "make", "keep"}   # "let them cool for 5 minutes"
 SMALL_SUBJECTS = {"nsubj", "npadvmod"}    # "pat the chicken/npadvmod dry": the parser's guess at a small clause
 _QUESTION_MARKS = {"if", "whether"}
+_LETTING = {"let", "allow", "leave"}    # a causative that may drop its object: "allow to cool"
 
 
 def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
@@ -34,6 +35,16 @@ def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
                                               or c.dep_ in ("ccomp", "xcomp", "amod", "acomp", "oprd", "relcl")
                                               and (c.pos_ == "ADJ" or lex.has_adjective(c.lower_)))
                  and any(s.dep_ in SMALL_SUBJECTS and s.left_edge.i == verb.i + 1 for s in c.children)), None)
+
+
+def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
+    """"allow to stand for 15 minutes", "leave to marinate": the verb of what a causative with no
+    object lets happen (to the thing in view)."""
+    if lemma not in _LETTING or any(c.dep_ == "dobj" for c in verb.children):
+        return None
+    return next((c for c in verb.children if c.dep_ in ("xcomp", "advcl", "ccomp") and c.pos_ == "VERB"
+                 and c.i > verb.i and lex.is_base_verb(c.lower_)
+                 and not any(s.dep_ in ("nsubj", "nsubjpass") for s in c.children)), None)
 
 
 def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Word | None:
@@ -50,6 +61,9 @@ def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Wo
         if c.dep_ == "dobj" and c.pos_ == "NOUN" and lex.resulting_state(c) \
                 and any(d.dep_ == "compound" and d.i == c.i - 1 for d in c.children):
             return Word(c.lower_, "ADJ")    # "wipe the counter/compound dry/dobj"
+    let = let_clause(verb, lemma, lex)
+    if let is not None:
+        return Word(let.lower_, "VERB")
     asked = question(verb, lemma, lex)     # "check if they are done": tagged as its "if", a subordinator
     return Word(asked.lemma_.lower(), "SCONJ") if asked is not None else None
 

@@ -98,6 +98,8 @@ class FormalBuilder:
 
 
 _NOT_GOALS = frozenset({"source", "instrument", "time", "part"})
+LETTING = frozenset({"let", "allow", "leave"})
+LEFT_ALONE = "LeavingAsIs"
 
 
 def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | None]) -> str | None:
@@ -106,7 +108,10 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
     Noun modifiers count as the whole they name ("stove" of "stove top")."""
     concept = ins.action if ins.action is not None and ontology.has_class(ins.action) else None
     if ins.complement is not None and (concept is None or ins.complement.pos == "VERB"):
-        concept = complement_action(ontology, ins) or concept     # "let the potatoes cool": cooling
+        named = complement_action(ontology, ins)    # "let the potatoes cool": cooling
+        if named is None and ins.complement.pos == "VERB" and ins.verb.lemma in LETTING and ontology.has_class(LEFT_ALONE):
+            named = LEFT_ALONE      # "allow to stand", "let the dough rest": the thing is only left alone
+        concept = named or concept
     if concept is None:
         return None
     objects = [o.noun.concept for o in ins.objects]

@@ -156,6 +156,8 @@ class SemanticParser:
                      and all(c.i != p.i for p in particles)]    # "bring to a boil": "to" taken for a dative
         lemma, dobjs, small = self._object_tokens(verb, lemma, bool(particles), prep_toks, forced_object)
         b = _Instr(verb=verb, lemma=lemma, offset=verb.idx, complement=C.complement(verb, lemma, small, self.lex))
+        let = C.let_clause(verb, lemma, self.lex) if small is None else None
+        prep_toks += [p for p in let.children if p.dep_ == "prep"] if let is not None else []   # "let stand for 5 minutes"
         b.gaps = S.gapped(verb, dobjs, prep_toks)   # "... and the plates in the bottom rack"
         b.skip = {g.i for g, _ in b.gaps}
         b.object_end = max((d.right_edge.i for d in dobjs), default=-2)
@@ -216,8 +218,10 @@ class SemanticParser:
         if forced_object is not None:
             dobjs = sorted(dobjs + [forced_object], key=lambda t: t.i)
         if dobjs:   # "wipe the counter and the wall/conj<wipe behind the stove": a later item of the object list
-            first_prep = min((p.i for p in prep_toks), default=len(verb.doc))
-            dobjs += [c for c in verb.children if c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN")
+            # ("whisk the flour, baking powder/advcl, salt and sugar": a compound the tagger took for a clause)
+            first_prep = min((p.i for p in prep_toks if p.i > dobjs[0].i), default=len(verb.doc))
+            dobjs += [c for c in verb.children if (c.dep_ == "conj" or c.dep_ in ("advcl", "xcomp") and c.i > 0
+                                                   and c.doc[c.i - 1].text == ",") and c.pos_ in ("NOUN", "PROPN")
                       and dobjs[0].i < c.i < first_prep and c not in dobjs]
         if not dobjs and has_particle:     # "rinse off/prt the plates/pobj": the parser hung the object on the particle
             dobjs = [g for c in verb.children if c.dep_ == "prt" for g in c.children if g.dep_ == "pobj"]
@@ -261,6 +265,8 @@ class SemanticParser:
         """Prepositional phrases, durations, coordinated nouns and amounts of the verb phrase."""
         prep_toks += [p for a in verb.children if a.dep_ in ("advmod", "advcl", "acomp", "oprd")
                       and a.pos_ in ("ADV", "ADJ") for p in a.children if p.dep_ == "prep"]
+        # "onto a plate or into a bowl": a coordinated phrase is a phrase of the verb too
+        prep_toks += [c for p in prep_toks for c in p.children if c.dep_ == "conj" and c.pos_ == "ADP"]
         previous: Token | None = None
         for p in sorted({t.i: t for t in prep_toks}.values(), key=lambda t: t.i):     # each phrase once
             if previous is not None and S.modifies_landmark(previous, p) or S.elliptic_condition(p) \

@@ -62,4 +62,8 @@ def _is_compound(lex: Lexicon, span: Span) -> bool:
         return False
     if span[0].i == span.sent.start and span[0].tag_ == "VB":   # the imperative verb itself
         return False
+    if span[0].i > 0 and span.doc[span[0].i - 1].text == "-" and not span.doc[span[0].i - 1].whitespace_:
+        return False    # "a lemon-garlic sauce" is a sauce, no garlic sauce
+    if span.end < len(span.doc) and span.doc[span.end].text == "-" and not span[-1].whitespace_:
+        return False    # "a place mat-sized cloth"
     return lex.physical_compound(_joined(span))

@@ -41,10 +41,14 @@ def test_a_verb_with_an_action_of_its_own_keeps_it(importer):
     assert ins.complement == Word("dry", "ADJ") and ins.action == "Wiping"
 
 
-def test_a_complement_that_is_no_change_names_no_action(importer):
-    """"let the dough rest": resting is no change the robot brings about (WordNet: verb.contact)."""
+def test_a_complement_that_is_no_change_leaves_the_thing_alone(importer):
+    """"let the dough rest": resting is no change the robot brings about (WordNet: verb.contact),
+    so the robot only leaves the dough alone; so with no object ("allow to stand")."""
     (ins,) = _commands(importer, "Let the dough rest for an hour.")
-    assert ins.complement == Word("rest", "VERB") and ins.action is None
+    assert ins.complement == Word("rest", "VERB") and ins.action == "LeavingAsIs"
+    (ins,) = _commands(importer, "Allow to stand for 15 minutes.")
+    assert (ins.verb.lemma, ins.complement, ins.action) == ("allow", Word("stand", "VERB"), "LeavingAsIs")
+    assert (ins.time.value, ins.time.unit) == (15, "minute")
 
 
 @pytest.mark.parametrize("text", ["Check whether the oven is hot.", "Check if the rice is cooked."])

@@ -126,3 +126,21 @@ def test_a_pat_of_butter_is_an_amount_of_butter(parse):
     (ins,) = parse("Melt a small pat of butter on the griddle.")
     assert _core(ins) == ("melt", ("butter",), frozenset({("on", ("griddle",))}))
     assert [(q.value, q.unit) for q in ins.quantities] == [(1, "pat")]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a compound the tagger made a clause ("baking/VBG powder") is still an item of the object list
+    ("In a large bowl whisk the flour, baking powder, salt and brown sugar together.",
+     ("whisk", ("baking_powder", "brown_sugar", "flour", "salt"), frozenset({("in", ("bowl",))}))),
+    # a coordinated phrase is the verb's too
+    ("Spread the hummus onto a plate or into a bowl.",
+     ("spread", ("hummus",), frozenset({("onto", ("plate",)), ("into", ("bowl",))}))),
+    # a word in a hyphenated modifier is no part of a compound ("lemon-garlic sauce" is no garlic sauce)
+    ("Make a lemon-garlic sauce.", ("make", ("sauce",), frozenset())),
+    # examples are no places; "a number of portions" are portions
+    ("Choose a thick fillet, like tuna or salmon steak.", ("choose", ("fillet",), frozenset())),
+    ("Slice the fillets into the desired number of portions.", ("slice", ("fillet",), frozenset({("into", ("portion",))}))),
+])
+def test_lists_coordinated_phrases_hyphens_and_examples(parse, text, expected):
+    (ins,) = parse(text)
+    assert (ins.verb.lemma, tuple(sorted(o.noun.lemma for o in ins.objects)), _core(ins)[2]) == expected
