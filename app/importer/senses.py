@@ -314,18 +314,30 @@ class SenseDisambiguator:
         return mapped or lexname != "verb.emotion"
 
 
+def is_blind(gold_path: str) -> bool:
+    """The gold file's folder is a blind test set: its README's title says BLIND."""
+    from pathlib import Path
+
+    readme = Path(gold_path).resolve().parent / "README.md"
+    if not readme.is_file():
+        return False
+    first = readme.read_text(encoding="utf-8").split("\n", 1)[0]
+    return "BLIND" in first
+
+
 def main(argv: list[str] | None = None) -> None:
     """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
     shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
-    ``tests/fixtures/importer/heldout`` and ``tests/fixtures/importer/dev2`` -- never from the blind
-    ``heldout2`` / ``heldout3`` (refused)."""
+    ``tests/fixtures/importer/heldout``, ``dev2`` and ``dev3`` -- never from a blind set (``heldout2``,
+    ``heldout3``, ``heldout4``: refused, by the first line of the README beside the gold file)."""
     import sys
 
     from app.importer.evaluate import read_gold
 
     paths = argv if argv is not None else sys.argv[1:]
-    if any("heldout2" in p or "heldout3" in p for p in paths):
-        raise SystemExit("heldout2 / heldout3 are blind test sets: never train on them")
+    blind = [p for p in paths if is_blind(p)]
+    if blind:
+        raise SystemExit(f"{', '.join(blind)}: blind test set(s) (README says BLIND): never train on them")
     counts = SenseCounts()
     for path in paths:
         counts = train(read_gold(path), counts)

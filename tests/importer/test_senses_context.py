@@ -83,8 +83,12 @@ def test_landmark_kinds_and_round_trip(tmp_path):
     assert SenseCounts.load(tmp_path / "c.json").noun_context["pot"]["pot.n.04"] == {"soil": 2}
 
 
-def test_blind_sets_are_never_trained_on():
-    from app.importer.senses import main
+@pytest.mark.parametrize("blind", ["heldout2", "heldout3", "heldout4"])
+def test_blind_sets_are_never_trained_on(blind, tmp_path):
+    """Refused before anything is read or written: a dev set beside it changes nothing either."""
+    from app.importer.senses import COUNTS_PATH, main
 
+    before = COUNTS_PATH.read_bytes()
     with pytest.raises(SystemExit, match="blind"):
-        main(["tests/fixtures/importer/heldout2/gold.jsonl"])
+        main(["tests/fixtures/importer/dev2/gold.jsonl", f"tests/fixtures/importer/{blind}/gold.jsonl"])
+    assert COUNTS_PATH.read_bytes() == before
