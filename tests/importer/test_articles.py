@@ -50,3 +50,9 @@ def test_adverbs_and_complex_prepositions_get_no_article(text, variant):
 @pytest.mark.parametrize("text", ["Butter gives the egg a richer flavor.", "Dust collects quickly on open shelves."])
 def test_a_statement_gets_no_telegraphic_reading(parse, text):
     assert parse(text) == ()
+
+
+def test_a_sentence_opening_with_a_compound_and_no_other_verb_opens_with_its_command(parse):
+    """WordNet's "flush toilet" is a kind of toilet, but "Flush toilet." is a command."""
+    assert [core(i) for i in parse("Flush toilet.")] == [("flush", ("toilet",), frozenset())]
+    assert parse("Place mats go under the plates.") == ()
