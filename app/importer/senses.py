@@ -37,7 +37,7 @@ from app.importer.types import Instr, Obj, Prep, Word
 __all__ = ["COUNTS_PATH", "SenseCounts", "SenseDisambiguator", "train"]
 
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
-_ABSTRACT = {"noun.act", "noun.event", "noun.feeling", "noun.cognition", "noun.communication", "noun.time",
+_ABSTRACT = {"noun.act", "noun.event", "noun.feeling", "noun.cognition", "noun.time",
              "noun.motive"}    # what no robot can act on
 _W_LEARNED, _W_MAPPED, _W_PREP, _W_COMPLETE = 3.0, 1.5, 1.0, 0.8
 _ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence

@@ -92,3 +92,18 @@ def test_the_reader_as_the_object_makes_no_robot_command(importer, text):
 def test_the_reader_as_beneficiary_of_an_action_on_a_thing_keeps_the_command(importer):
     (ins,) = _commands(importer, "Pour yourself a glass of water.")
     assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == ("pour", ["water"])
+
+
+@pytest.mark.parametrize("text, lemma, objects", [
+    ("Find the red cookbook.", "find", ("cookbook",)),      # WordNet files a cookbook under writings
+    ("Read the label on the bottle.", "read", ("label",)),
+    ("Check the messages.", "check", ("message",)),
+])
+def test_a_written_thing_is_still_a_thing_acted_on(importer, text, lemma, objects):
+    (ins,) = _commands(importer, text)
+    assert (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects)) == (lemma, objects)
+
+
+@pytest.mark.parametrize("text", ["Have fun baking!", "Take your time.", "Give it a try."])
+def test_an_action_on_no_thing_is_no_command(importer, text):
+    assert _commands(importer, text) == ()
