@@ -136,8 +136,9 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
 def _statement(sent: Span, lex) -> bool:
     """The sentence states, with a modal ("Glass shelves can crack ...") or a verb in the third
     person behind its subject ("Dust collects on open shelves"; but "Place/NN utensils/VBZ on
-    table": no verb has the form "utensils")."""
+    table": no verb has the form "utensils", and "pillows" is mostly a noun)."""
     return any(t.tag_ == "MD" or t.tag_ == "VBZ" and t.dep_ == "ROOT" and t.is_alpha and lex.inflected_verb(t.lower_)
+               and not lex.mostly_noun(lex.wn.morphy(t.lower_, "v"))    # "Place pillows/VBZ on bed": pillows
                and any(c.dep_ == "nsubj" and c.i < t.i for c in t.children) for t in sent)
 
 

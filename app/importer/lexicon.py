@@ -19,10 +19,12 @@ PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.obje
 _MENTAL_NOUNS = frozenset({"noun.cognition", "noun.feeling", "noun.motive", "noun.communication"})
 _PLACELESS_VERBS = frozenset({"verb.change", "verb.cognition", "verb.perception", "verb.consumption",
                               "verb.social", "verb.communication", "verb.emotion", "verb.competition"})
-# verbs of seeking or perceiving: their "for" phrase names what is sought ("look for a ripe one",
-# "check for steam"); any other verb's is a purpose ("for extra flavor", "for a fun twist")
+# verbs of seeking or perceiving, and of doing again: their "for" phrase names what is sought or
+# done ("look for a ripe one", "check for steam", "repeat for the other plates"); any other verb's
+# is a purpose ("for extra flavor", "for a fun twist")
 _SEEKING = frozenset({"search.v.01", "search.v.02", "look.v.01", "look.v.02", "perceive.v.01", "check.v.01",
-                      "examine.v.02", "feel.v.03", "smell.v.01", "listen.v.01", "watch.v.01"})
+                      "examine.v.02", "feel.v.03", "smell.v.01", "listen.v.01", "watch.v.01",
+                      "repeat.v.01", "duplicate.v.01"})
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 
 
@@ -73,7 +75,21 @@ class Lexicon:
                 return physical[0]
         if known:
             return known[0]
-        return self.wn.morphy(surface or lemma, "n") or self.wn.morphy(lemma, "n") or lemma
+        found = self.wn.morphy(surface or lemma, "n") or self.wn.morphy(lemma, "n")
+        if found:
+            return found
+        return self._split_compound(surface or lemma) or lemma
+
+    def _split_compound(self, word: str) -> str | None:
+        """A word WordNet does not know that is two words it knows as one thing, written together:
+        "dishrack" is a dish rack, "bathmat" a bath mat."""
+        if not word.isalpha() or len(word) < 6:
+            return None
+        for i in range(3, len(word) - 2):
+            base = self.wn.morphy(word[i:], "n")
+            if base is not None and self.wn.lemmas(f"{word[:i]}_{base}", "n"):
+                return f"{word[:i]}_{base}"
+        return None
 
     def _verb_lemma(self, lemma: str) -> str:
         if self.wn.lemmas(lemma, "v"):

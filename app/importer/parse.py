@@ -174,8 +174,8 @@ class SemanticParser:
                 if unit is not None and unit.kind == "time":    # "wait 5 minutes", "stir every minute"
                     b.time = b.time or Q.duration(tok)
                     continue
-                if self.lex.adjective_like(tok):
-                    continue        # "leave whole": an object complement, not a thing acted on
+                if d.dep_ != "pobj" and self.lex.adjective_like(tok):
+                    continue        # "leave whole": an object complement, not a thing acted on ("turn on light" is one)
                 for obj, qtoks in self.objects.build_all(tok, b, ante):
                     b.objects.append(obj)
                     b.quantity_tokens |= qtoks
@@ -338,6 +338,9 @@ class SemanticParser:
             found = self.objects.build_all(lm, b, ante)
             if found and self.lex.circumstantial(word, lm):
                 b.idiom = True
+                for q in lm.children:   # "one at a time with a sponge": the sponge is the action's
+                    if q.dep_ == "prep" and q.lower_ != "of":
+                        self.add_prep(b, q, ante)
                 continue
             for obj, qtoks in found:
                 objs.append(obj)

@@ -144,3 +144,15 @@ def test_a_pat_of_butter_is_an_amount_of_butter(parse):
 def test_lists_coordinated_phrases_hyphens_and_examples(parse, text, expected):
     (ins,) = parse(text)
     assert (ins.verb.lemma, tuple(sorted(o.noun.lemma for o in ins.objects)), _core(ins)[2]) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Place pillows neatly on bed.", ("place", ("pillow",), frozenset({("on", ("bed",))}))),   # pillows/VBZ
+    ("turn on light.", ("turn_on", ("light",), frozenset())),        # "light": mostly an adjective in WordNet
+    ("Wash each dish one at a time with a sponge.", ("wash", ("dish",), frozenset({("with", ("sponge",))}))),
+    ("Repeat for the other plates.", ("repeat", (), frozenset({("for", ("plate",))}))),
+    ("Put clean dishes in dishrack.", ("put", ("dish",), frozenset({("in", ("dish_rack",))}))),   # written together
+])
+def test_crowd_sourced_commands(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected

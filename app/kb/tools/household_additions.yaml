@@ -400,6 +400,17 @@ classes:
   ThrowingAnObject: {parents: [TransportationEvent], label: "throwing, tossing"}
   Feeding: {parents: [ActionOnObject], label: "feeding a person or a pet"}
   Cooler: {parents: [ContainerArtifact, CoolingDevice], label: "cooler, ice chest (no refrigerator)"}
+  # --- widening for development how-tos and VirtualHome text ------------------------------------
+  Grate: {parents: [Rack-Holder], label: "grate: a frame of bars (of a grill, a fireplace)"}
+  Cloche: {parents: [ContainerLid], label: "cloche, bell jar: a glass cover over plants or food"}
+  Seed-PlantPart: {parents: [PlantPart], label: "seed"}
+  Coaster: {parents: [TableCovering], label: "coaster under a glass or cup"}
+  Stopper-Plug: {parents: [ContainerLid], label: "plug, stopper (of a sink, a bath, a bottle)"}
+  String-Cord: {parents: [HouseholdObject], label: "string, twine, cord"}
+  Lighter: {parents: [PhysicalDevice], label: "lighter"}
+  TelevisionChannel: {parents: [DeviceState], label: "television channel"}
+  RetailStore: {parents: [Place-NonAgent], label: "shop, store: grocery store, supermarket, butcher's"}
+  Playing: {parents: [PurposefulAction], label: "playing: a game, with a child or a pet, music"}
 
 extra_parents:
   HeatingDevice: [HeatSource]
