@@ -25,6 +25,7 @@ _PLACELESS_VERBS = frozenset({"verb.change", "verb.cognition", "verb.perception"
 _SEEKING = frozenset({"search.v.01", "search.v.02", "look.v.01", "look.v.02", "perceive.v.01", "check.v.01",
                       "examine.v.02", "feel.v.03", "smell.v.01", "listen.v.01", "watch.v.01",
                       "repeat.v.01", "duplicate.v.01"})
+_PHYSICAL_VERBS = frozenset({"verb.contact", "verb.motion", "verb.change", "verb.creation", "verb.body"})
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 
 
@@ -56,6 +57,12 @@ class Lexicon:
         self.verb_lemma = functools.lru_cache(maxsize=8192)(self._verb_lemma)
         self.is_base_verb = functools.lru_cache(maxsize=8192)(self._is_base_verb)
         self.physical_compound = functools.lru_cache(maxsize=8192)(self._physical_compound)
+
+    def phrasal(self, lemma: str) -> bool:
+        """A phrasal verb WordNet has in some physical sense ("pick up", "turn on"); "hang out"
+        (socialize), "lay down" (establish) and "sweep up" (embroil) are the verb and an adverb
+        of direction."""
+        return any(s.lexname() in _PHYSICAL_VERBS for s in self.wn.synsets(lemma, "v"))
 
     def _has_verb(self, lemma: str) -> bool:
         return bool(self.wn.lemmas(lemma, "v"))

@@ -147,10 +147,10 @@ class SemanticParser:
                      and S.after_verb_or_object(verb, c) and not S.heads_complex_preposition(c, self.lex)
                      and not any(S.absolute_with(w) for w in verb.children if w.dep_ == "prep" and w.i < c.i)
                      or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
-                         and self.lex.has_verb(f"{lemma}_{c.lower_}"))]    # "turn the grill on"
+                         and self.lex.phrasal(f"{lemma}_{c.lower_}"))]    # "turn the grill on"
         for prt in particles:
             phrasal = f"{lemma}_{prt.lower_}"
-            if self.lex.has_verb(phrasal):
+            if self.lex.phrasal(phrasal):
                 lemma = phrasal
         prep_toks = [c for c in verb.children if (c.dep_ == "prep" or (c.dep_ == "dative" and c.pos_ == "ADP"))
                      and all(c.i != p.i for p in particles)]    # "bring to a boil": "to" taken for a dative
@@ -233,13 +233,13 @@ class SemanticParser:
                 amount = measured or any(Q.count_of(c) for c in pobjs)
                 stuff = bool(pobjs) and all(self.lex.is_substance(c.lemma_.lower()) and any(
                     d.lower_ == "the" for d in c.children) for c in pobjs)     # "stir in the cheese", not "soak in water"
-                if (p.lower_ in _PARTICLE_PREPS and self.lex.has_verb(phrasal)) or (
+                if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal)) or (
                         p.lower_ == "for" and self.lex.has_verb(phrasal) and self.lex.seeks(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff):
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a
                     # food is no place); "dry off the glasses" (behind a verb that is no motion)
-                    lemma = phrasal if self.lex.has_verb(phrasal) else lemma
+                    lemma = phrasal if self.lex.phrasal(phrasal) else lemma
                     dobjs = pobjs
                     prep_toks.remove(p)
                     break

@@ -156,3 +156,19 @@ def test_lists_coordinated_phrases_hyphens_and_examples(parse, text, expected):
 def test_crowd_sourced_commands(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a phrasal verb WordNet knows only figuratively is the verb and an adverb
+    ("Hang the rag out to dry.", ("hang", ("rag",), frozenset())),
+    ("Sweep up the crumbs.", ("sweep", ("crumb",), frozenset())),
+    ("Pick up the toys.", ("pick_up", ("toy",), frozenset())),
+    # a spoon or pieces of a stuff are an amount of it
+    ("Pour a spoon of sugar into the glass.", ("pour", ("sugar",), frozenset({("into", ("glass",))}))),
+    ("Place three pieces of ice into the glass.", ("place", ("ice",), frozenset({("into", ("glass",))}))),
+    # examples after "including" are no places
+    ("Sweep the floor, including under the table.", ("sweep", ("floor",), frozenset())),
+])
+def test_figurative_phrasal_verbs_amount_words_and_examples(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
