@@ -39,30 +39,53 @@ def _lists() -> dict[str, frozenset[str]]:
 
 @dataclass(frozen=True)
 class Articled:
+    """A variant of a text: ``anchors`` pair, for every original word kept, its offset in ``text``
+    with its offset in the original."""
+
     text: str
-    inserted: tuple[int, ...]     # positions in ``text`` where an article was added, ascending
+    anchors: tuple[tuple[int, int], ...]
+    changed: bool
 
     def original_offset(self, offset: int) -> int:
-        """The offset in the text before the articles were added."""
-        ends = [i + len(ARTICLE) for i in self.inserted]
-        return offset - len(ARTICLE) * bisect.bisect_right(ends, offset)
+        """The offset in the original text of a character of the variant (an added article maps to
+        the word it stands before)."""
+        k = bisect.bisect_right([a for a, _ in self.anchors], offset) - 1
+        if k < 0:
+            return offset
+        new, old = self.anchors[k]
+        return old + (offset - new)
 
 
 def articled(nlp: Language, lex: Lexicon, text: str) -> Articled:
-    """``text`` with "the" before each bare noun phrase of a command (none added: the same text)."""
+    """``text`` as a full sentence: "the" before each bare noun phrase of a command, "the" for a
+    possessive ("your pan"), and no manner adverbs ("gently", "neatly": they say nothing the
+    instruction records, and they make the small model misread the verb or its object).  When
+    nothing changes, ``changed`` is False and ``text`` is the original."""
     words = _lists()
-    tokens = list(nlp.tokenizer(text))
+    tokens = [t for t in nlp.tokenizer(text) if not _manner_adverb(t, lex)]
     parts: list[str] = []
-    inserted: list[int] = []
+    anchors: list[tuple[int, int]] = []
     length = 0
+    changed = len(tokens) < len(nlp.tokenizer(text))
     for k, tok in enumerate(tokens):
         if k > 0 and _slot(tokens, k, words, lex) and _bare_noun(tokens, k, words, lex):
-            inserted.append(length)
             parts.append(ARTICLE)
             length += len(ARTICLE)
-        parts.append(tok.text_with_ws)
-        length += len(tok.text_with_ws)
-    return Articled("".join(parts), tuple(inserted))
+            changed = True
+        anchors.append((length, tok.idx))
+        word = tok.text
+        if tok.lower_ in words["possessive"]:
+            word, changed = ("The" if tok.text[0].isupper() else "the"), True
+        parts.append(word + tok.whitespace_)
+        length += len(word + tok.whitespace_)
+    return Articled("".join(parts), tuple(anchors), changed)
+
+
+def _manner_adverb(tok, lex: Lexicon) -> bool:
+    """"gently", "neatly", "evenly": an adverb of manner, which no instruction records."""
+    low = tok.lower_
+    return (low.endswith("ly") and len(low) > 4 and lex.has_adverb(low) and not lex.has_noun(low)
+            and not lex.is_base_verb(low))
 
 
 def _slot(tokens, k: int, words, lex: Lexicon) -> bool:

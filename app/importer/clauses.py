@@ -97,7 +97,7 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         # the same sentence with the articles a telegraphic command dropped: of two readings of its
         # commands, the better-grounded one
         variant = articled(parser.nlp, parser.lex, sent.doc.text[sent.start_char:sent.end_char])
-        if variant.inserted:
+        if variant.changed:
             alt = list(built)
             alt_found = _parse_articled(parser, variant, "", delta + sent.start_char, alt, ante)
             if len(alt) == len(trial) and \
@@ -122,7 +122,7 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
     # (not a statement with a modal; and the command must act on a thing: "Butter gives the egg a
     # richer flavor" is no buttering of "gives")
     variant = articled(parser.nlp, parser.lex, rest[0].lower() + rest[1:])
-    if variant.inserted and not stated:
+    if variant.changed and not stated:
         retry = list(built)
         again = _parse_articled(parser, variant, PROMPT, rdelta, retry,
                                 parser.objects.mentioned(sent.doc[sent.start:verb.i]) or ante)
@@ -157,7 +157,7 @@ def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delt
 
 def _grounding(found: list[_Instr], physical) -> int:
     """How well a parse's commands are grounded: their objects and landmarks that are things."""
-    words = [o.noun.lemma for b in found for o in [*b.objects, *(o for _, objs in b.preps for o in objs)]]
+    words = [o.noun.lemma for b in found for o in [*b.objects, *(o for w, objs in b.preps if w != "of" for o in objs)]]
     return sum(1 for w in words if physical(w))
 
 

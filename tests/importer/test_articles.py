@@ -56,3 +56,15 @@ def test_a_sentence_opening_with_a_compound_and_no_other_verb_opens_with_its_com
     """WordNet's "flush toilet" is a kind of toilet, but "Flush toilet." is a command."""
     assert [core(i) for i in parse("Flush toilet.")] == [("flush", ("toilet",), frozenset())]
     assert parse("Place mats go under the plates.") == ()
+
+
+def test_manner_adverbs_and_possessives_are_dropped_in_the_variant():
+    from app.importer.articles import articled
+    from app.importer.service import get_importer
+
+    parser = get_importer().parser
+    text = "Gently place pillows neatly on your bed."
+    variant = articled(parser.nlp, parser.lex, text)
+    assert variant.text == "place the pillows on the bed."
+    assert variant.original_offset(variant.text.index("pillows")) == text.index("pillows")
+    assert variant.original_offset(variant.text.index("bed")) == text.index("bed")
