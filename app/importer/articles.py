@@ -84,8 +84,10 @@ def articled(nlp: Language, lex: Lexicon, text: str) -> Articled:
 def _manner_adverb(tok, lex: Lexicon) -> bool:
     """"gently", "neatly", "evenly": an adverb of manner, which no instruction records."""
     low = tok.lower_
-    return (low.endswith("ly") and len(low) > 4 and lex.has_adverb(low) and not lex.has_noun(low)
-            and not lex.is_base_verb(low))
+    if not (low.endswith("ly") and len(low) > 4 and lex.has_adverb(low)) or lex.is_base_verb(low):
+        return False
+    # "daily" is a newspaper too, but far more often an adverb
+    return not lex.has_noun(low) or lex.tagged_count(low, "r") > lex.tagged_count(low, "n")
 
 
 def _slot(tokens, k: int, words, lex: Lexicon) -> bool:

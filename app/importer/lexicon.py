@@ -157,17 +157,19 @@ class Lexicon:
         return any({h.name() for h in [s, *s.closure(lambda x: x.hypernyms())]} & _SEEKING
                    for s in self.wn.synsets(lemma, "v")[:3])
 
+    def tagged_count(self, word: str, pos: str) -> int:
+        """How often WordNet's tagged corpus uses the word in that part of speech."""
+        return sum(lemma.count() for s in self.wn.synsets(word, pos) for lemma in s.lemmas() if lemma.name().lower() == word)
+
     def mostly_noun(self, word: str) -> bool:
         """WordNet's tagged-corpus counts use the word at least twice as often as a noun as as a
         verb ("bowl", "table", "heat"; not "rest", "test", "place"), or it is no verb at all."""
-        def count(pos: str) -> int:
-            return sum(lemma.count() for s in self.wn.synsets(word, pos) for lemma in s.lemmas() if lemma.name().lower() == word)
         if not self.has_noun(word):
             return False
         if not self.is_base_verb(word):
             return True
-        nouns = count("n")
-        return nouns > 0 and nouns >= 2 * count("v")
+        nouns = self.tagged_count(word, "n")
+        return nouns > 0 and nouns >= 2 * self.tagged_count(word, "v")
 
     def inflected_verb(self, word: str) -> bool:
         """An inflected form of a verb ("collects", "gives")."""

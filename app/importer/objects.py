@@ -51,7 +51,7 @@ class ObjectBuilder:
             if head is None:
                 return None, set()
             return self.build(head, ante, depth + 1)
-        if not self.lex.has_noun(tok.lemma_.lower()):
+        if not self.lex.has_noun(tok.lemma_.lower()) and not self.lex.has_noun(tok.lower_):   # "cleaner": lemma "clean"
             head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
             if head is not None:
                 return self.build(head, ante, depth + 1)

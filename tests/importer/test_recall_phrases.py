@@ -172,3 +172,12 @@ def test_crowd_sourced_commands(parse, text, expected):
 def test_figurative_phrasal_verbs_amount_words_and_examples(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Spray the mirror with glass cleaner.", ("spray", ("mirror",), frozenset({("with", ("cleaner",))}))),  # lemma "clean"
+    ("Scoop the litter box daily.", ("scoop", ("box",), frozenset())),     # "daily" is mostly an adverb
+])
+def test_a_noun_spacy_lemmatizes_as_an_adjective_and_an_adverb_that_is_also_a_noun(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
