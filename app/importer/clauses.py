@@ -19,6 +19,7 @@ instruction's ``delta`` maps its document's offsets to the step's text (offset =
 """
 from __future__ import annotations
 
+import unicodedata
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
@@ -45,7 +46,7 @@ _CLAUSES = {"advcl", "xcomp", "ccomp", "relcl", "acl", "pcomp", "csubj"}
 def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> StepParse:
     from app.importer.parse import StepParse
 
-    text = text[:MAX_STEP_CHARS]    # a "step" longer than this is page text, not a command
+    text = _plain_letters(text[:MAX_STEP_CHARS])    # a "step" longer than this is page text, not a command
     # temperatures ("to 400 degrees F (200 degrees C)") derail the parse: read them off the text,
     # blank them out (offsets stay) and give them to the instruction they follow
     text, temperatures = Q.blank_temperatures(text)
@@ -65,6 +66,17 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
         if host:
             host[-1].quantities.append(amount)
     return StepParse(tuple(b.freeze() for b in built), ante)
+
+
+def _plain_letters(text: str) -> str:
+    """"Sauté", "purée", "flambé": WordNet writes them without accents.  One letter for one, so
+    every offset still points into the step's text."""
+    def plain(ch: str) -> str:
+        if ch.isascii() or not ch.isalpha():
+            return ch
+        base = unicodedata.normalize("NFKD", ch)
+        return base[0] if base[0].isascii() and all(unicodedata.combining(c) for c in base[1:]) else ch
+    return "".join(plain(ch) for ch in text)
 
 
 def _piece_sents(parser: SemanticParser, text: str, prompt: bool = False) -> list[Span]:

@@ -23,7 +23,10 @@ _FREQUENCY = {"every", "each", "once", "twice", "thrice", "per"}
 _GLUED = re.compile(r"^(\d+(?:\.\d+)?)([a-z]+)$")   # "400ml"
 _TEMPERATURE = re.compile(
     r"(\d+(?:\.\d+)?)\s*(?:°|º|degrees?|deg\.?)\s*(f|c|fahrenheit|celsius|centigrade)\b"
-    r"|(\d+(?:\.\d+)?)\s*°?\s*(f|c)\b(?=[\s).,;]|$)",
+    r"|(\d+(?:\.\d+)?)\s*°?\s*(f|c)\b(?=[\s).,;]|$)"
+    # no scale ("to 350 degrees", "at 400°", not "turn it 90 degrees"): how-tos that give none
+    # are American, in Fahrenheit
+    r"|(?<=\bto |\bat )(\d+(?:\.\d+)?)\s*(?:°|degrees?\b)(?!\s*(?:f|c|fahrenheit|celsius|centigrade)\b)",
     re.IGNORECASE,
 )
 
@@ -128,7 +131,7 @@ def blank_temperatures(text: str) -> tuple[str, list[tuple[int, Quant]]]:
     with their offsets -- "Preheat the oven to 350 degrees F (175 degrees C)" gives two."""
     found = []
     for m in _TEMPERATURE.finditer(text):
-        value, scale = (m.group(1), m.group(2)) if m.group(1) else (m.group(3), m.group(4))
+        value, scale = next((m.group(k), m.group(k + 1) if k < 5 else "f") for k in (1, 3, 5) if m.group(k))
         unit = "fahrenheit" if scale.lower().startswith("f") else "celsius"
         found.append((m.start(), m.end(), Quant(float(value), unit)))
     if not found:

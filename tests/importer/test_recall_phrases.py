@@ -181,3 +181,24 @@ def test_figurative_phrasal_verbs_amount_words_and_examples(parse, text, expecte
 def test_a_noun_spacy_lemmatizes_as_an_adjective_and_an_adverb_that_is_also_a_noun(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_an_accented_verb_is_the_wordnet_verb(parse):
+    (ins,) = parse("Sauté the onions in olive oil until soft.")
+    assert _core(ins) == ("saute", ("onion",), frozenset({("in", ("olive_oil",))}))
+
+
+@pytest.mark.parametrize("text, amount", [
+    ("Preheat the oven to 350 degrees.", (350, "fahrenheit")),     # no scale: an American how-to
+    ("Bake at 425° for 10 minutes.", (425, "fahrenheit")),
+    ("Heat the oil to 180 degrees C.", (180, "celsius")),
+])
+def test_a_temperature_without_a_scale_is_fahrenheit_and_no_landmark(parse, text, amount):
+    (ins,) = parse(text)
+    assert [(q.value, q.unit) for q in ins.quantities] == [amount]
+    assert all(o.noun.lemma != "degree" for p in ins.preps for o in p.objects)
+
+
+def test_an_angle_is_no_temperature(parse):
+    (ins,) = parse("Turn the dial 90 degrees to the left.")
+    assert all(q.unit not in ("fahrenheit", "celsius") for q in ins.quantities)
