@@ -116,7 +116,9 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
                     _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
                 trial, found = alt, alt_found
     verb = initial_verb(sent, parser.lex)
-    if verb is None or any(b.offset == delta + verb.idx for b in trial[len(built):]):
+    # (found: the command it opens with, or the one that command governs, "begin by washing ...")
+    if verb is None or any(b.offset == delta + verb.idx or b.verb.doc is sent.doc and verb in b.verb.ancestors
+                           for b in trial[len(built):]):
         built[:] = trial
         return found
     # the command the sentence opens with was missed: parse it again behind the imperative cue

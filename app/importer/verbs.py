@@ -17,6 +17,7 @@ _SUBJECTS = {"nsubj", "nsubjpass", "csubj", "csubjpass", "expl"}
 NARRATORS = {"i", "we", "you", "he", "she", "they"}
 _MODALS = {"to", "can", "could", "should", "will", "would", "may", "might", "must", "shall"}
 _CONTROL_VERBS = {"try", "remember", "forget", "continue", "start", "begin", "proceed", "attempt", "keep"}
+_BY_VERBS = {"start", "begin", "finish", "end"}     # "start by removing ...", "finish by wiping ..."
 
 
 class VerbFinder:
@@ -63,6 +64,11 @@ class VerbFinder:
                      and c.dep_ in ("acomp", "ccomp", "oprd", "advmod")), None)
         if lemma in ("make", "be") and sure is not None:
             return to_verb(sure) or to_verb(verb)
+        if lemma in _BY_VERBS and not any(c.dep_ == "dobj" for c in verb.children):
+            by = next((c for c in verb.children if c.dep_ == "prep" and c.lower_ == "by"), None)
+            gerund = next((c for c in by.children if c.dep_ == "pcomp" and c.tag_ == "VBG"), None) if by else None
+            if gerund is not None:
+                return gerund   # "start by removing the racks": the removing is the command
         if lemma not in _CONTROL_VERBS or any(c.dep_ == "dobj" for c in verb.children):
             return verb
         return to_verb(verb) or verb
@@ -79,8 +85,8 @@ class VerbFinder:
             governed = self._controlled(tok) if self._is_imperative(tok, repaired, allow_be=True) else tok
             if governed is None:        # "make sure the pan is hot": a check to keep in mind, no action
                 continue
-            if governed.i != tok.i:
-                tok, repaired = governed, False
+            if governed.i != tok.i:     # a gerund behind "by" is read as the command it names
+                tok, repaired = governed, governed.tag_ == "VBG" and governed.dep_ == "pcomp"
                 seen.add(tok.i)
             imperative = self._is_imperative(tok, repaired)
             if imperative:
@@ -95,7 +101,9 @@ class VerbFinder:
             for node in nodes:
                 for child in node.children:
                     # a clause of its own starts behind a comma, a conjunction or "then" ("a quarter turn/VB": none)
-                    if child.dep_ in ("dep", "parataxis") and S.new_clause(child) and not narrated \
+                    if child.dep_ == "conj" and repaired and tok.tag_ == "VBG" and child.tag_ == "VBG":
+                        queue.append((child, True))     # "start by removing ... and setting them aside"
+                    elif child.dep_ in ("dep", "parataxis") and S.new_clause(child) and not narrated \
                             or (child.dep_ == "conj" and (imperative or not narrated and S.comma_splice(child))) \
                             or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
                             or (imperative and (S.leading_command(child) or S.run_on_command(child))):

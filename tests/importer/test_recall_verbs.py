@@ -77,3 +77,13 @@ def test_be_careful_not_to_hands_over_a_negated_command(parse):
 
 def test_be_careful_with_a_thing_is_no_command(parse):
     assert parse("Be careful with the sharp knife.") == ()
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Start by removing the racks from the oven and setting them aside.",
+     [("remove", ("rack",), frozenset({("from", ("oven",))})), ("set_aside", ("rack",), frozenset())]),
+    ("Begin by washing your hands.", [("wash", ("hand",), frozenset())]),
+    ("Start the dishwasher.", [("start", ("dishwasher",), frozenset())]),
+])
+def test_start_by_doing_is_the_doing(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == expected
