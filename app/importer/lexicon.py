@@ -231,4 +231,6 @@ class Lexicon:
             return True
         if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
             return True
+        if prep in ("in", "before", "after"):     # "in the evening", "before dinner" (but "in the pot")
+            return names[0] == "noun.time"
         return prep in ("at", "on", "during", "for") and "noun.time" in names

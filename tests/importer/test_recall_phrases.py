@@ -202,3 +202,12 @@ def test_a_temperature_without_a_scale_is_fahrenheit_and_no_landmark(parse, text
 def test_an_angle_is_no_temperature(parse):
     (ins,) = parse("Turn the dial 90 degrees to the left.")
     assert all(q.unit not in ("fahrenheit", "celsius") for q in ins.quantities)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Water the tomatoes in the evening.", ("water", ("tomato",), frozenset())),
+    ("Put the dough in the fridge overnight.", ("put", ("dough",), frozenset({("in", ("fridge",))}))),
+])
+def test_a_time_of_day_is_no_place(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
