@@ -232,5 +232,7 @@ class Lexicon:
         if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
             return True
         if prep in ("in", "before", "after"):     # "in the evening", "before dinner" (but "in the pot")
-            return names[0] == "noun.time"
+            # ... and "in a circular motion": a way of acting, nothing physical
+            return names[0] == "noun.time" or prep == "in" and bool({"noun.act", "noun.event"} & set(names)) \
+                and not set(names) & PHYSICAL
         return prep in ("at", "on", "during", "for") and "noun.time" in names

@@ -349,6 +349,8 @@ class SemanticParser:
                     b.quantities.append(obj.quantity)
         if objs and word == "for" and not self.lex.seeks(b.lemma):
             return      # "season it for extra flavor": a purpose, no place ("check for steam" seeks it)
+        if objs and any(w == word and [o.noun.lemma for o in os] == [o.noun.lemma for o in objs] for w, os in b.preps):
+            return      # reached twice (through the verb and through the idiom it hangs on)
         if objs:
             b.preps.append((word, objs))
             b.last_arg = (landmarks[0].i, objs)

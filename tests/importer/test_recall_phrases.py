@@ -211,3 +211,9 @@ def test_an_angle_is_no_temperature(parse):
 def test_a_time_of_day_is_no_place(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_way_of_acting_is_no_place_and_a_phrase_counts_once(parse):
+    (ins,) = parse("Wipe the glass in a circular motion with newspaper.")
+    assert _core(ins) == ("wipe", ("glass",), frozenset({("with", ("newspaper",))}))
+    assert len(ins.preps) == 1
