@@ -85,8 +85,8 @@ class VerbFinder:
             governed = self._controlled(tok) if self._is_imperative(tok, repaired, allow_be=True) else tok
             if governed is None:        # "make sure the pan is hot": a check to keep in mind, no action
                 continue
-            if governed.i != tok.i:     # a gerund behind "by" is read as the command it names
-                tok, repaired = governed, governed.tag_ == "VBG" and governed.dep_ == "pcomp"
+            if governed.i != tok.i:     # a gerund ("keep stirring", "start by removing") is the command it names
+                tok, repaired = governed, governed.tag_ == "VBG"
                 seen.add(tok.i)
             imperative = self._is_imperative(tok, repaired)
             if imperative:

@@ -87,3 +87,11 @@ def test_be_careful_with_a_thing_is_no_command(parse):
 ])
 def test_start_by_doing_is_the_doing(parse, text, expected):
     assert [_core(i) for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Keep stirring until the chocolate has melted completely.", [("stir", (), frozenset())]),
+    ("Continue stirring the sauce.", [("stir", ("sauce",), frozenset())]),
+])
+def test_keep_doing_is_the_doing(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == expected
