@@ -19,6 +19,7 @@ instruction's ``delta`` maps its document's offsets to the step's text (offset =
 """
 from __future__ import annotations
 
+import re
 import unicodedata
 from dataclasses import replace
 from typing import TYPE_CHECKING
@@ -40,6 +41,7 @@ PROMPT = "Please "      # an imperative cue the tagger knows: "Please place/VB u
 _MODAL_CUE = "You should "   # a verb reading after a modal: "You should flush/VB"
 _CONNECTORS = {",", ";", "and", "then", "&"}
 _OPENERS = ("ADV", "PUNCT", "CCONJ", "INTJ", "SPACE")
+_SPACED_DASH = re.compile(r"(?<=[^\d\s]) [-–—] (?=[^\d\s])")    # not "3 - 4 minutes"
 _CLAUSES = {"advcl", "xcomp", "ccomp", "relcl", "acl", "pcomp", "csubj"}
 
 
@@ -47,6 +49,8 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
     from app.importer.parse import StepParse
 
     text = _plain_letters(text[:MAX_STEP_CHARS])    # a "step" longer than this is page text, not a command
+    # "Rinse the cups - don't use soap", "Stir the soup; it burns easily": two sentences (same length)
+    text = _SPACED_DASH.sub(" . ", text).replace("; ", ". ")
     # temperatures ("to 400 degrees F (200 degrees C)") derail the parse: read them off the text,
     # blank them out (offsets stay) and give them to the instruction they follow
     text, temperatures = Q.blank_temperatures(text)

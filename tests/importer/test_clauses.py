@@ -119,3 +119,17 @@ def test_a_statement_opening_with_a_noun_that_is_also_a_verb_gives_no_command(pa
 @pytest.mark.parametrize("text, verb", [("Let it cool.", "let"), ("Use whatever is left.", "use")])
 def test_a_small_clause_or_a_free_relative_is_no_statement(parse, text, verb):
     assert [i.verb.lemma for i in parse(text)] == [verb]
+
+
+@pytest.mark.parametrize("text, verbs", [
+    ("Rinse the cups - don't use soap.", ["rinse", "use"]),
+    ("Stir the soup; it burns easily.", ["stir"]),
+    ("Cook for 3 - 4 minutes.", ["cook"]),        # a range, no dash between sentences
+])
+def test_a_spaced_dash_or_a_semicolon_ends_a_sentence(parse, text, verbs):
+    found = parse(text)
+    assert [i.verb.lemma for i in found] == verbs
+    if text.startswith("Rinse"):
+        assert found[1].negated
+    if text.startswith("Cook"):
+        assert (found[0].time.value, found[0].time.upper) == (3, 4)
