@@ -111,12 +111,12 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
     stated = _statement(sent, parser.lex)
     if not stated:
         # the same sentence with the articles a telegraphic command dropped: of two readings of its
-        # commands, the better-grounded one
+        # commands (or of none and some), the better-grounded one
         variant = articled(parser.nlp, parser.lex, sent.doc.text[sent.start_char:sent.end_char])
         if variant.changed:
             alt = list(built)
             alt_found = _parse_articled(parser, variant, "", delta + sent.start_char, alt, ante)
-            if len(alt) == len(trial) and \
+            if (len(alt) == len(trial) or len(trial) == len(built)) and \
                     _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
                 trial, found = alt, alt_found
     verb = initial_verb(sent, parser.lex)
@@ -155,9 +155,16 @@ def _statement(sent: Span, lex) -> bool:
     """The sentence states, with a modal ("Glass shelves can crack ...") or a verb in the third
     person behind its subject ("Dust collects on open shelves"; but "Place/NN utensils/VBZ on
     table": no verb has the form "utensils", and "pillows" is mostly a noun)."""
-    return any(t.tag_ == "MD" or t.tag_ == "VBZ" and t.dep_ == "ROOT" and t.is_alpha and lex.inflected_verb(t.lower_)
-               and not lex.mostly_noun(lex.wn.morphy(t.lower_, "v"))    # "Place pillows/VBZ on bed": pillows
-               and any(c.dep_ == "nsubj" and c.i < t.i for c in t.children) for t in sent)
+    def predicate(t: Token) -> bool:
+        if t.dep_ != "ROOT" or not t.is_alpha:
+            return False
+        if t.tag_ == "VBZ":     # "Place pillows/VBZ on bed": pillows is mostly a noun
+            return lex.inflected_verb(t.lower_) and not lex.mostly_noun(lex.wn.morphy(t.lower_, "v")) \
+                and any(c.dep_ == "nsubj" and c.i < t.i for c in t.children)
+        # "Place mats go/VBP under the plates": a verb agreeing with a plural subject before it
+        return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
+            c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN") and c.i < t.i for c in t.children)
+    return any(t.tag_ == "MD" or predicate(t) for t in sent)
 
 
 def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],

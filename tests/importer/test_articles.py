@@ -68,3 +68,13 @@ def test_manner_adverbs_and_possessives_are_dropped_in_the_variant():
     assert variant.text == "place the pillows on the bed."
     assert variant.original_offset(variant.text.index("pillows")) == text.index("pillows")
     assert variant.original_offset(variant.text.index("bed")) == text.index("bed")
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("stack plates next to sink", ("stack", ("plate",), frozenset({("next_to", ("sink",))}))),
+    ("take milk out of fridge", ("take", ("milk",), frozenset({("out_of", ("fridge",))}))),
+])
+def test_a_telegraphic_command_the_parser_read_as_a_statement(parse, text, expected):
+    """"stack/NN plates/nsubj ... sink/VB": the first parse has no command; the variant with its
+    articles has one, grounded on two things."""
+    assert [core(i) for i in parse(text)] == [expected]
