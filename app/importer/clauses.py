@@ -19,9 +19,11 @@ instruction's ``delta`` maps its document's offsets to the step's text (offset =
 """
 from __future__ import annotations
 
+import functools
 import re
 import unicodedata
 from dataclasses import replace
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from spacy.tokens import Doc, Span, Token
@@ -41,6 +43,7 @@ PROMPT = "Please "      # an imperative cue the tagger knows: "Please place/VB u
 _MODAL_CUE = "You should "   # a verb reading after a modal: "You should flush/VB"
 _CONNECTORS = {",", ";", "and", "then", "&"}
 _OPENERS = ("ADV", "PUNCT", "CCONJ", "INTJ", "SPACE")
+_LABELS_PATH = Path(__file__).with_name("data") / "line_labels.txt"
 _SPACED_DASH = re.compile(r"(?<=[^\d\s]) [-–—] (?=[^\d\s])")    # not "3 - 4 minutes"
 _CLAUSES = {"advcl", "xcomp", "ccomp", "relcl", "acl", "pcomp", "csubj"}
 
@@ -58,6 +61,8 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
     built: list[_Instr] = []
     ante = antecedent
     doc = prepare_doc(parser.nlp, parser.lex, main)
+    if _advice_label(doc):
+        return StepParse((), antecedent)    # "Tip: use a timer", "Ingredients: flour, eggs, milk"
     label = heading_label(doc, parser.lex)
     sentences = list(doc.sents) if label is None else _piece_sents(parser, main[label:])
     for sent in sentences:
@@ -124,6 +129,9 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
     if verb is None or any(b.offset == delta + verb.idx or b.verb.doc is sent.doc and verb in b.verb.ancestors
                            for b in trial[len(built):]):
         built[:] = trial
+        return found
+    if stated:
+        built[:] = trial    # "Cast iron pans hold heat well": a statement, whatever its first word
         return found
     # the command the sentence opens with was missed: parse it again behind the imperative cue
     rest = sent.doc.text[verb.idx:sent.end_char]
@@ -296,6 +304,20 @@ def _share_raised_objects(doc: Doc, pieces: list[tuple[int, int]], found: list[l
         if between == "and" and len(alone) == 1 and not (alone[0].objects or alone[0].preps) and nxt and nxt[0].objects \
                 and " " not in doc.text[pieces[k][0]:pieces[k][1]].strip():
             alone[0].objects = [replace(o, quantity=None) for o in nxt[0].objects]
+
+
+@functools.lru_cache(maxsize=1)
+def _line_labels() -> frozenset[str]:
+    words: set[str] = set()
+    for line in _LABELS_PATH.read_text(encoding="utf-8").splitlines():
+        words.update(line.split("#", 1)[0].split())
+    return frozenset(words)
+
+
+def _advice_label(doc: Doc) -> bool:
+    """The line opens with a label of advice or of a list before a colon (``data/line_labels.txt``)."""
+    colon = next((t for t in doc[:3] if t.text == ":"), None)
+    return colon is not None and colon.i > 0 and all(t.lower_ in _line_labels() for t in doc[:colon.i] if not t.is_space)
 
 
 def heading_label(doc: Doc, lex) -> int | None:

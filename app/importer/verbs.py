@@ -64,6 +64,8 @@ class VerbFinder:
                      and c.dep_ in ("acomp", "ccomp", "oprd", "advmod")), None)
         if lemma in ("make", "be") and sure is not None:
             return to_verb(sure) or to_verb(verb)
+        if lemma == "feel" and any(c.lower_ == "free" for c in verb.children):
+            return None     # "feel free to add more garlic": a suggestion, no command
         if lemma in _BY_VERBS and not any(c.dep_ == "dobj" for c in verb.children):
             by = next((c for c in verb.children if c.dep_ == "prep" and c.lower_ == "by"), None)
             gerund = next((c for c in by.children if c.dep_ == "pcomp" and c.tag_ == "VBG"), None) if by else None

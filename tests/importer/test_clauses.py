@@ -133,3 +133,12 @@ def test_a_spaced_dash_or_a_semicolon_ends_a_sentence(parse, text, verbs):
         assert found[1].negated
     if text.startswith("Cook"):
         assert (found[0].time.value, found[0].time.upper) == (3, 4)
+
+
+@pytest.mark.parametrize("text", ["Tip: use a timer.", "Ingredients: flour, eggs, milk.", "Feel free to add more garlic."])
+def test_advice_labels_lists_and_suggestions_give_no_command(parse, text):
+    assert parse(text) == ()
+
+
+def test_a_heading_label_still_heads_its_command(parse):
+    assert [i.verb.lemma for i in parse("Step 2: Add the eggs.")] == ["add"]
