@@ -217,3 +217,12 @@ def test_a_way_of_acting_is_no_place_and_a_phrase_counts_once(parse):
     (ins,) = parse("Wipe the glass in a circular motion with newspaper.")
     assert _core(ins) == ("wipe", ("glass",), frozenset({("with", ("newspaper",))}))
     assert len(ins.preps) == 1
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Dig a hole twice as wide as the root ball.", ("dig", ("hole",), frozenset())),   # a comparison
+    ("Fill the tub with 3 to 4 inches of lukewarm water.", ("fill", ("tub",), frozenset({("with", ("water",))}))),
+])
+def test_comparisons_and_lengths_of_a_stuff(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
