@@ -4,9 +4,11 @@ Terse how-tos and crowd-sourced steps drop articles ("Place used bulb in trash c
 wash onto wash cloth").  The small model then reads the verb as a noun and the participle as the
 verb.  With "the" restored before each bare noun phrase -- behind the command's verb, behind a
 preposition, behind the verb of a command that follows a connector -- it parses them as it parses
-"Place the used bulb in the trash can".  The added words carry no meaning of their own: the
-instruction's lemmas are those of the original text; only character offsets move, and
-:func:`original_offset` maps them back.
+"Place the used bulb in the trash can".  The same variant reads a possessive as an article and
+leaves out manner adverbs ("gently", "neatly").  None of these words carries meaning an
+instruction records: its lemmas are those of the original text; only character offsets move, and
+``Articled.original_offset`` maps them back.  ``clauses.py`` parses the variant beside the text and
+keeps the better-grounded reading.
 
 Word lists are data (``data/telegraphic.txt``).
 """
@@ -62,11 +64,12 @@ def articled(nlp: Language, lex: Lexicon, text: str) -> Articled:
     instruction records, and they make the small model misread the verb or its object).  When
     nothing changes, ``changed`` is False and ``text`` is the original."""
     words = _lists()
-    tokens = [t for t in nlp.tokenizer(text) if not _manner_adverb(t, lex)]
+    every = list(nlp.tokenizer(text))
+    tokens = [t for t in every if not _manner_adverb(t, lex)]
     parts: list[str] = []
     anchors: list[tuple[int, int]] = []
     length = 0
-    changed = len(tokens) < len(nlp.tokenizer(text))
+    changed = len(tokens) < len(every)
     for k, tok in enumerate(tokens):
         if k > 0 and _slot(tokens, k, words, lex) and _bare_noun(tokens, k, words, lex):
             parts.append(ARTICLE)
@@ -122,7 +125,7 @@ def _bare_noun(tokens, k: int, words, lex: Lexicon) -> bool:
             return False
         if lex.complex_preposition(f"{prev} the {low} of"):
             return True
-    if not tok.is_alpha or any(low in words[k] for k in ("opener", "preposition", "particle", "connector")):
+    if not tok.is_alpha or any(low in words[kind] for kind in ("opener", "preposition", "particle", "connector")):
         return False
     if lex.has_adverb(low):
         return False    # "stir well", "bring home": an adverb, no noun phrase
