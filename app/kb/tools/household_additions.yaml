@@ -411,6 +411,19 @@ classes:
   TelevisionChannel: {parents: [DeviceState], label: "television channel"}
   RetailStore: {parents: [Place-NonAgent], label: "shop, store: grocery store, supermarket, butcher's"}
   Playing: {parents: [PurposefulAction], label: "playing: a game, with a child or a pet, music"}
+  # --- round 2 of widening: household vocabulary area by area ----------------------------------
+  MediaContent: {parents: [InformationBearingThing], label: "music, a film, a show, an email, a web page: what a device plays or shows"}
+  Instructions-Text: {parents: [InformationBearingThing], label: "instructions, directions, a recipe"}
+  Texture-Tactile: {parents: [Quantity], label: "texture, consistency"}
+  RangeHood: {parents: [ElectricalHouseholdAppliance], label: "range hood, exhaust hood over a stove"}
+  Paint: {parents: [LiquidTangibleThing], label: "paint"}
+  PetAccessory: {parents: [HouseholdObject], label: "pet supplies: collar, leash, cat litter"}
+  Repairing: {parents: [ActionOnObject], label: "repairing, mending, patching"}
+  ShapingSomething: {parents: [ActionOnObject], label: "shaping, forming (dough, patties, rice balls)"}
+  Grooming: {parents: [ActionOnObject], label: "grooming: combing, brushing hair or a pet's coat"}
+  PassingSomethingOver: {parents: [Moving], label: "running something over or through (a vacuum over a rug, a comb through hair)"}
+  # (no household concept, so the islands and continents WordNet files under "land" keep none)
+  Ground-Outdoors: {parents: [Place-NonAgent], label: "the ground, the solid surface outdoors"}
 
 extra_parents:
   HeatingDevice: [HeatSource]
@@ -429,14 +442,14 @@ household_roots:
                     HolderGripper, Tablet-Pellet, Garbage, Content, Vapor, IceCube, Ice,
                     Water, GaseousTangibleThing, LiquidTangibleThing, Granular, PlumbingFixture,
                     HardCopyInformationBearingObject, PortalCovering, Bathtub, Plant,
-                    AnimalBodyPart, MechanicalDevice]
+                    AnimalBodyPart, MechanicalDevice, MediaContent]
   HouseholdAgent: [Person, DomesticPet]
   HouseholdRegion: [SurfaceRegion-Tangible, Cavity, Line-Mark, Portion, PhysicalPartOfObject,
                     RoomInAConstruction, Place-Setting, Seat-Place, Location-Household,
                     DiningArea, Surface-Household, Direction, WallOfAConstruction,
                     Building, LevelOfAConstruction, Stairway]
   HouseholdQuantity: [Amount-Quantity, Size, Temperature, HeatLevel, Heat, Flame, Dirtiness,
-                      Taste-Preference, DeviceState, ContainerState]
+                      Taste-Preference, DeviceState, ContainerState, Texture-Tactile]
   HouseholdAction: [PurposefulAction, IntrinsicStateChangeEvent, TemperatureChangingProcess,
                     PhysicalTransformationEvent]
 
@@ -610,7 +623,9 @@ prepositions:
 # names a narrower action keeps it).
 refinements:
   - {from: [ArrangingObjects], to: SettingATable, object_is_a: [Table-PieceOfFurniture], exact: true}
-  - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher]}
+  # (dishes, cutlery, pots go into a dishwasher; putting the detergent in is no loading)
+  - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, goal_is_a: [Dishwasher, RackOfDishwasher],
+     object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel, Container, CookingUtensil, FoodUtensil]}
   - {from: [PuttingSomethingSomewhere], to: LoadingADishwasher, object_is_a: [Dishwasher]}
   # (storing in the fridge stays Storing: only a plain putting is refined)
   - {from: [PuttingSomethingSomewhere], exact: true, to: PuttingIntoARefrigerator, goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer]}
@@ -623,8 +638,15 @@ refinements:
   - {from: [MaintainingCondition, LeavingAsIs], to: Steeping, goal_is_a: [LiquidTangibleThing, Water], object_is_a: [TeaBag, TeaLeaves, FoodOrDrinkOrIngredient]}
   - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice]}
   - {from: [CookingFood], to: BoilingFood, goal_is_a: [Water]}
-  - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_is_a: [FoodOrDrinkOrIngredient, Plant, PlantPart, Soil, Dirtiness, FurniturePiece, SurfaceRegion-Tangible, Surface-Household]}
+  # (poured onto a food, a plant, a surface; a drink or a batter is poured into)
+  - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_is_a: [Food, FoodIngredientOnly, Frozen, Ice, IceCube, Plant, PlantPart, Soil, Dirtiness, FurniturePiece, SurfaceRegion-Tangible, Surface-Household]}
+  # covering something in a substance ("cover the sponge in soap") is applying the substance
+  - {from: [CoveringSomething], exact: true, to: ApplyingStuffToSurface, goal_is_a: [CleaningSubstance, ToiletrySubstance, Polish-Substance, Paint, Food, FoodIngredientOnly]}
   - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container, Grill-Cooking]}
+  # pushing or pressing a button ("push down the button") is pressing a button
+  - {from: [PushingAnObject, Pressing], to: PressingAButton, object_is_a: [Button-ControlDevice]}
+  # running a vacuum cleaner over the floor is vacuuming
+  - {from: [PassingSomethingOver], exact: true, to: Vacuuming, object_is_a: [VacuumCleaner]}
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion, Bread-Slice]}
   - {from: [Drying], to: DryingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
   - {from: [Cleaning, Washing], exact: true, to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
