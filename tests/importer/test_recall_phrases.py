@@ -226,3 +226,17 @@ def test_a_way_of_acting_is_no_place_and_a_phrase_counts_once(parse):
 def test_comparisons_and_lengths_of_a_stuff(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, verb, duration", [
+    ("Simmer for a while.", "simmer", None),          # a vague time is no manner idiom
+    ("Freeze for up to 3 months.", "freeze", (3, "month")),
+])
+def test_a_command_with_only_a_time_stays_a_command(parse, text, verb, duration):
+    (ins,) = parse(text)
+    assert ins.verb.lemma == verb
+    assert (None if ins.time is None else (ins.time.value, ins.time.unit)) == duration
+
+
+def test_a_manner_idiom_alone_is_still_advice(parse):
+    assert parse("Keep in mind that ovens vary.") == ()
