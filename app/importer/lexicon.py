@@ -218,6 +218,11 @@ class Lexicon:
         low = text.lower()
         return any(low.startswith(w) for w, kind in _prepositions().items() if kind == "discourse")
 
+    def mental(self, lemma: str) -> bool:
+        """Every noun sense is of the mind ("mind", "taste", "liking")."""
+        names = self.lexnames(lemma)
+        return bool(names) and all(n in _MENTAL_NOUNS for n in names)
+
     def circumstantial(self, prep: str, landmark: Token) -> bool:
         """A prepositional phrase that is no post-condition: "to your taste", "keep in mind", "for
         each person", "at the earliest time" (manner, beneficiary, time)."""
@@ -235,4 +240,6 @@ class Lexicon:
             # ... and "in a circular motion": a way of acting, nothing physical
             return names[0] == "noun.time" or prep == "in" and bool({"noun.act", "noun.event"} & set(names)) \
                 and not set(names) & PHYSICAL
+        if prep == "at" and names[0] == "noun.attribute":
+            return True     # "at room temperature", "at full power": a condition, no place
         return prep in ("at", "on", "during", "for") and "noun.time" in names

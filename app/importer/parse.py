@@ -337,8 +337,9 @@ class SemanticParser:
         for lm in landmarks:
             found = self.objects.build_all(lm, b, ante)
             if found and self.lex.circumstantial(word, lm):
-                # "keep in mind", "to taste": a manner idiom (but "simmer for a while" is a command)
-                b.idiom = b.idiom or "noun.time" not in self.lex.lexnames(self.lex.noun_lemma(lm.lemma_.lower(), lm.lower_))
+                # "keep in mind", "to taste": an idiom of the mind ("simmer for a while", "thaw at room
+                # temperature" are commands)
+                b.idiom = b.idiom or self.lex.mental(self.lex.noun_lemma(lm.lemma_.lower(), lm.lower_))
                 for q in lm.children:   # "one at a time with a sponge": the sponge is the action's
                     if q.dep_ == "prep" and q.lower_ != "of":
                         self.add_prep(b, q, ante)

@@ -240,3 +240,8 @@ def test_a_command_with_only_a_time_stays_a_command(parse, text, verb, duration)
 
 def test_a_manner_idiom_alone_is_still_advice(parse):
     assert parse("Keep in mind that ovens vary.") == ()
+
+
+def test_at_room_temperature_is_a_condition_not_a_place(parse):
+    (ins,) = parse("Thaw at room temperature.")
+    assert _core(ins) == ("thaw", (), frozenset())
