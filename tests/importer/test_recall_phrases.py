@@ -245,3 +245,8 @@ def test_a_manner_idiom_alone_is_still_advice(parse):
 def test_at_room_temperature_is_a_condition_not_a_place(parse):
     (ins,) = parse("Thaw at room temperature.")
     assert _core(ins) == ("thaw", (), frozenset())
+
+
+def test_a_layer_of_a_stuff_is_the_stuff(parse):
+    (ins,) = parse("Apply a thin layer of polish with a cloth.")
+    assert _core(ins) == ("apply", ("polish",), frozenset({("with", ("cloth",))}))
