@@ -80,6 +80,12 @@ class Lexicon:
             physical = [c for c in self.wn._morphy(surface, "n") if self.physical(c)]
             if physical:
                 return physical[0]
+        if known and surface and known[0] != surface:
+            # "soles": spaCy's lemma "sol" (a colloid) is rarer than WordNet's other reading "sole"
+            rival = max((c for c in self.wn._morphy(surface, "n") if c != known[0] and self.physical(c)),
+                        key=lambda c: self.tagged_count(c, "n"), default=None)
+            if rival is not None and self.tagged_count(rival, "n") > self.tagged_count(known[0], "n"):
+                return rival
         if known:
             return known[0]
         found = self.wn.morphy(surface or lemma, "n") or self.wn.morphy(lemma, "n")

@@ -42,7 +42,9 @@ class ObjectBuilder:
             return self.build(inner, ante, depth + 1)   # "most of the fat", "some of the water"
         if tok.pos_ == "ADV":   # "in half/amod diagonally/pobj": the noun is the one the parser hung below
             below = next((c for c in tok.children if c.dep_ in ("compound", "amod", "nmod") and c.pos_ in ("NOUN", "PROPN")), None)
-            if below is not None or not self.lex.has_noun(tok.lemma_.lower()):
+            low = tok.lower_
+            if below is not None or not self.lex.has_noun(tok.lemma_.lower()) or (
+                    self.lex.tagged_count(low, "r") > self.lex.tagged_count(low, "n")):    # "don't use too much"
                 return self.build(below, ante, depth + 1) if below is not None else (None, set())
         if Q.glued(tok) is None and (tok.pos_ in ("PRON", "DET", "VERB", "AUX", "ADP", "SCONJ", "PUNCT", "NUM", "X", "SYM")
                                      and not self._misread_noun(tok)

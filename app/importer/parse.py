@@ -155,6 +155,8 @@ class SemanticParser:
         prep_toks = [c for c in verb.children if (c.dep_ == "prep" or (c.dep_ == "dative" and c.pos_ == "ADP"))
                      and all(c.i != p.i for p in particles)]    # "bring to a boil": "to" taken for a dative
         lemma, dobjs, small = self._object_tokens(verb, lemma, bool(particles), prep_toks, forced_object)
+        if not particles:
+            lemma = self._particle_on_object(lemma, dobjs, prep_toks)
         b = _Instr(verb=verb, lemma=lemma, offset=verb.idx, complement=C.complement(verb, lemma, small, self.lex))
         let = C.let_clause(verb, lemma, self.lex) if small is None else None
         prep_toks += [p for p in let.children if p.dep_ == "prep"] if let is not None else []   # "let stand for 5 minutes"
@@ -189,6 +191,18 @@ class SemanticParser:
             for owner in S.coordinated(d, b.skip) + [c for c in d.children if c.dep_ in ("amod", "advmod", "appos")]:
                 prep_toks += [c for c in owner.children if c.dep_ == "prep" and c.lower_ != "of"]
         return self._finish(b, verb, prep_toks, ante)
+
+    def _particle_on_object(self, lemma: str, dobjs: list[Token], prep_toks: list[Token]) -> str:
+        """"Put the lamp and the books back/advmod<books on the dresser": a particle the parser hung
+        on the last object is the verb's, and so is the phrase below it."""
+        for d in dobjs:
+            for tok in S.coordinated(d):
+                for c in tok.children:
+                    if c.dep_ == "advmod" and c.lower_ in S.PARTICLE_ADVERBS and c.i > tok.i \
+                            and self.lex.phrasal(f"{lemma}_{c.lower_}"):
+                        prep_toks += [p for p in c.children if p.dep_ == "prep"]
+                        return f"{lemma}_{c.lower_}"
+        return lemma
 
     def _gapped(self, b: _Instr, noun: Token, preps: list[Token], ante: Obj | None) -> _Instr:
         """The instruction of a gapped clause: ``b``'s verb, ``noun`` as object, ``preps`` its phrases."""
@@ -255,7 +269,7 @@ class SemanticParser:
             dobjs = [d for c in verb.children if c.dep_ in ("xcomp", "ccomp") for d in c.children
                      if d.dep_ in ("dobj", "nsubj") and any(w.lower_ in ("what", "which") for w in d.children)]
         if not dobjs:
-            dobjs = [c for c in verb.children if c.dep_ in ("npadvmod", "attr", "oprd")
+            dobjs = [c for c in verb.children if c.dep_ in ("npadvmod", "attr", "oprd", "appos")
                      and c.pos_ in ("NOUN", "PROPN") and Q.duration(c) is None and c.i > verb.i]
         if not dobjs:   # "preheat oven/RB to 400 degrees": a bare noun right behind the verb is no adverb
             dobjs = [c for c in verb.children if c.dep_ == "advmod" and c.i == verb.i + 1 and self.lex.only_noun(c.lower_)]
@@ -322,6 +336,9 @@ class SemanticParser:
         landmarks = S.outside(landmarks, b.skip)
         if word == "during" and landmarks and b.time is None:
             b.time = Q.duration(landmarks[0])   # "don't open the door during the first 30 minutes"
+        if word in ("up_to", "up") and landmarks and Q.duration(landmarks[0]) is not None:
+            b.time = b.time or Q.duration(landmarks[0])     # "refrigerate for up to a day"
+            return
         if kind != "spatial" or not landmarks:
             return
         if word == "for":

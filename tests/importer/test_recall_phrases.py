@@ -250,3 +250,21 @@ def test_at_room_temperature_is_a_condition_not_a_place(parse):
 def test_a_layer_of_a_stuff_is_the_stuff(parse):
     (ins,) = parse("Apply a thin layer of polish with a cloth.")
     assert _core(ins) == ("apply", ("polish",), frozenset({("with", ("cloth",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Mash 3 ripe bananas in a large bowl with a fork.",          # mash/NN, bananas/appos
+     ("mash", ("banana",), frozenset({("in", ("bowl",)), ("with", ("fork",))}))),
+    ("Put the lamp and the books back on the dresser.",           # back/advmod<books
+     ("put_back", ("book", "lamp"), frozenset({("on", ("dresser",))}))),
+    ("Scrub the soles with a toothbrush.", ("scrub", ("sole",), frozenset({("with", ("toothbrush",))}))),  # spaCy: "sol"
+    ("Don't use too much.", ("use", (), frozenset())),
+])
+def test_objects_particles_and_lemmas_the_small_model_misplaces(parse, text, expected):
+    (ins,) = parse(text)
+    assert (ins.verb.lemma, tuple(sorted(o.noun.lemma for o in ins.objects)), _core(ins)[2]) == expected
+
+
+def test_refrigerate_for_up_to_a_day_is_a_duration(parse):
+    (ins,) = parse("Refrigerate them for up to a day.")
+    assert ins.preps == () and (ins.time.value, ins.time.unit) == (1, "day")
