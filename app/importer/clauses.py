@@ -172,7 +172,8 @@ def _statement(sent: Span, lex) -> bool:
         # "Place mats go/VBP under the plates": a verb agreeing with a plural subject before it
         return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
             c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN") and c.i < t.i for c in t.children)
-    return any(t.tag_ == "MD" or predicate(t) for t in sent)
+    # (a modal of the main verb: "... but never soak it, because the wood can crack" commands)
+    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) for t in sent)
 
 
 def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],
