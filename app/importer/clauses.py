@@ -30,6 +30,7 @@ from spacy.tokens import Doc, Span, Token
 
 from app.importer import quantity as Q
 from app.importer import syntax as S
+from app.importer.lexicon import PHYSICAL
 from app.importer.verbs import NARRATORS
 from app.importer.articles import Articled, articled
 from app.importer.prepare import prepare_doc
@@ -255,6 +256,9 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
             continue
         then = any(doc[k].lower_ == "then" for k in range(j + 1, t.i))
         nxt = doc[t.i + 1] if t.i + 1 < sent.end else None
+        if _closing_verb(t, nxt, doc[j], parser.lex) and any(_read_as_verb(parser, cue, t, sent) for cue in (PROMPT, _MODAL_CUE)):
+            out.append(t)   # "Rinse the cups and dry.", "Put the plates on the table and wash."
+            continue
         if t.pos_ not in ("NOUN", "PROPN", "X", "INTJ") and not (t.pos_ == "ADJ" and (
                 then or not parser.lex.has_adjective(t.lower_) or nxt is not None and (nxt.pos_ in ("DET", "PRON") or nxt.like_num))):
             continue    # a content word mistaken; a real adjective only before its object ("clean the pan")
@@ -268,6 +272,23 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
         if any(_read_as_verb(parser, cue, t, sent) for cue in cues):
             out.append(t)
     return out
+
+
+def _closing_verb(t: Token, nxt: Token | None, before: Token, lex) -> bool:
+    """A bare word that ends the sentence behind "and" and that WordNet's tagged corpus uses more
+    as a verb than as a noun, after a noun with its article: a last command ("rinse the cups and
+    dry", "put them on the table and wash"), not a further noun of a list ("the salt and pepper",
+    "the eggs and milk": nouns)."""
+    if nxt is not None and not nxt.is_punct:
+        return False
+    verbs, nouns = lex.tagged_count(t.lower_, "v"), lex.tagged_count(t.lower_, "n")
+    first = lex.lexnames(t.lower_, top=1)
+    if verbs <= nouns or first and first[0] in PHYSICAL and verbs < max(5, 3 * nouns):
+        return False    # "pepper" (a thing first, and rarely a verb) ends a list
+    if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in t.children):
+        return False
+    return before.pos_ in ("NOUN", "PROPN") and any(c.dep_ in ("det", "poss") for c in before.children) \
+        and t.doc[t.i - 1].lower_ == "and"
 
 
 def _read_as_verb(parser: SemanticParser, cue: str, t: Token, sent: Span) -> bool:

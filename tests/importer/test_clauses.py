@@ -142,3 +142,14 @@ def test_advice_labels_lists_and_suggestions_give_no_command(parse, text):
 
 def test_a_heading_label_still_heads_its_command(parse):
     assert [i.verb.lemma for i in parse("Step 2: Add the eggs.")] == ["add"]
+
+
+@pytest.mark.parametrize("text, verbs", [
+    ("Rinse the cups and dry.", ["rinse", "dry"]),
+    ("Add the flour and stir.", ["add", "stir"]),
+    ("Drain the pasta and serve.", ["drain", "serve"]),
+    ("Season with the salt and pepper.", ["season"]),     # a list of things, no last command
+    ("Add the eggs and milk.", ["add"]),
+])
+def test_a_bare_verb_closing_the_sentence_behind_and_is_a_command(parse, text, verbs):
+    assert [i.verb.lemma for i in parse(text)] == verbs
