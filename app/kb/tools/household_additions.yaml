@@ -661,7 +661,7 @@ refinements:
   - {from: [Preheating], exact: true, to: PreheatOven, object_is_a: [Oven]}
   - {from: [ThrowingAnObject], to: ThrowingSomethingAway, goal_is_a: [TrashContainer, WasteBasket, Garbage]}
   - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel]}
-  - {from: [Cleaning, Scrubbing, Washing, ApplyingStuffToSurface], exact: true, to: TeethCleaning, object_is_a: [Tooth]}
+  - {from: [Cleaning, Scrubbing, Washing, ApplyingStuffToSurface, RemovingSomething], exact: true, to: TeethCleaning, object_is_a: [Tooth]}
 
 # preferences: what the objects / goal landmarks of an action usually are -- soft evidence for the
 # word-sense disambiguator ("bring the cup to the table" is carrying, "bring the water to a boil"
