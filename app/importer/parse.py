@@ -263,7 +263,10 @@ class SemanticParser:
             # the instruction is about (a small clause after a causative verb, or a resulting state)
             small = C.small_clause(verb, lemma, self.lex)
             if small is not None:
-                dobjs = [s for s in small.children if s.dep_ in C.SMALL_SUBJECTS]
+                # ("let the shoes/nsubj<air air/nsubj dry": the noun before a modifier the parser
+                # made the subject is the thing)
+                dobjs = [next((g for g in s.children if g.dep_ == "nsubj" and g.i < s.i), s)
+                         for s in small.children if s.dep_ in C.SMALL_SUBJECTS]
                 prep_toks += [p for p in small.children if p.dep_ == "prep"]
         if not dobjs:   # "choose what settings to use": the object sits in the question
             dobjs = [d for c in verb.children if c.dep_ in ("xcomp", "ccomp") for d in c.children

@@ -268,3 +268,12 @@ def test_objects_particles_and_lemmas_the_small_model_misplaces(parse, text, exp
 def test_refrigerate_for_up_to_a_day_is_a_duration(parse):
     (ins,) = parse("Refrigerate them for up to a day.")
     assert ins.preps == () and (ins.time.value, ins.time.unit) == (1, "day")
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Add a bunch of grapes.", ("add", ("grape",), frozenset())),
+    ("Let the shoes air dry for 8 to 12 hours.", ("let", ("shoe",), frozenset())),
+])
+def test_a_bunch_of_grapes_and_air_drying(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
