@@ -73,12 +73,16 @@ class ObjectBuilder:
                 amount = obj.quantity and replace(obj.quantity, value=Q.number_value(tok))
             return replace(obj, quantity=amount or obj.quantity), qtoks | {tok.i}
         lemma = self.lex.noun_lemma(tok.lemma_.lower(), tok.lower_)
+        glued = _glued_head(tok, self.lex)
+        if glued is not None:   # "the door rack/VB": the rack, of the door
+            modifier, lemma = lemma, self.lex.noun_lemma(glued.lower_, glued.lower_)
         counted = Q.count_of(tok, allow_article=False)
         amount = Q.quant(counted[0], counted[1], "piece", lemma) if counted and not unit else None
         if counted and unit and unit.kind == "amount":
             amount = Q.quant(counted[0], counted[1], unit.name, lemma)
         adjectives = tuple(c.lemma_.lower() for c in tok.children
                            if c.dep_ in ("amod", "compound") and c.pos_ in ("ADJ", "NOUN", "PROPN", "VERB"))
+        adjectives += (modifier,) if glued is not None else ()
         preps = []
         for p in tok.children:
             if p.dep_ == "prep":
@@ -107,3 +111,10 @@ class ObjectBuilder:
     def mentioned(self, tokens) -> Obj | None:
         """The last thing named among ``tokens`` ("When the grill is hot, lay the fillets on it")."""
         return next((obj for _, obj in self.named(tokens)), None)
+
+
+def _glued_head(tok: Token, lex) -> Token | None:
+    """The word right behind ``tok`` when it is the head of ``tok``'s noun phrase that the parser
+    took for a coordinated verb ("on the door rack/VB")."""
+    nxt = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    return nxt if nxt is not None and S.noun_taken_for_verb(nxt, lex) else None

@@ -331,3 +331,11 @@ def absolute_with(p: Token) -> bool:
         return False
     after = doc[pobj.i + 2] if pobj.i + 2 < len(doc) else None     # "with the sauce on the side" is a place
     return after is None or not after.is_alpha or after.pos_ in ("CCONJ", "SCONJ", "ADP", "ADV")
+
+
+def noun_taken_for_verb(tok: Token, lex) -> bool:
+    """A word the parser made a verb coordinated with the command although it follows a noun with
+    no conjunction and has no dependents of its own: "put the spices on the door rack/VB" -- the
+    head of that noun phrase."""
+    return tok.dep_ == "conj" and tok.pos_ == "VERB" and not list(tok.children) and tok.i > 0 \
+        and tok.doc[tok.i - 1].pos_ in ("NOUN", "PROPN") and lex.has_noun(tok.lower_)

@@ -121,6 +121,8 @@ class VerbFinder:
                              and not self.lex.same_kind(d, d.head))     # "glass and mirror/VBP cleaner"
 
     def _verb_like(self, tok: Token, commanded: bool = False) -> list[tuple[Token, bool]]:
+        if S.noun_taken_for_verb(tok, self.lex):
+            return []   # "put the spices on the door rack/VB": the head of the noun before, no command
         if tok.pos_ in ("VERB", "AUX"):
             # "fold the blankets and lay/VBD them over the sofa": coordinated with a command, a form
             # that is also a base form ("lay", the past of "lie") is that command's base form

@@ -277,3 +277,9 @@ def test_refrigerate_for_up_to_a_day_is_a_duration(parse):
 def test_a_bunch_of_grapes_and_air_drying(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_noun_the_parser_made_a_verb_behind_a_noun_heads_the_landmark(parse):
+    """"on the door rack/VB": one place, the rack of the door; no command "rack"."""
+    (ins,) = parse("put the spices on the door rack")
+    assert _core(ins) == ("put", ("spice",), frozenset({("on", ("rack",))}))
