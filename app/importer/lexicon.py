@@ -31,11 +31,18 @@ _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.st
 
 @functools.lru_cache(maxsize=1)
 def _prepositions() -> dict[str, str]:
+    return {words: kind for words, (kind, _) in _preposition_rows().items()}
+
+
+@functools.lru_cache(maxsize=1)
+def _preposition_rows() -> dict[str, tuple[str, str]]:
+    """words -> (kind, name): the name is the third column where one is given ("off of" is "off"),
+    else the words joined with "_"."""
     table = {}
     for line in (_DATA / "prepositions.tsv").read_text(encoding="utf-8").splitlines():
         if line.strip() and not line.startswith("#"):
-            words, kind = line.split("\t")
-            table[words] = kind
+            words, kind, *name = line.split("\t")
+            table[words] = (kind, name[0] if name else words.replace(" ", "_"))
     return table
 
 
@@ -218,6 +225,12 @@ class Lexicon:
     @staticmethod
     def complex_preposition(words: str) -> str | None:
         return _prepositions().get(words)
+
+    @staticmethod
+    def preposition_name(joined: str) -> str:
+        """The gold-format name of a complex preposition joined with "_" ("off_of" is "off")."""
+        row = _preposition_rows().get(joined.replace("_", " "))
+        return row[1] if row else joined
 
     @staticmethod
     def discourse_marker(text: str) -> bool:

@@ -248,6 +248,9 @@ class SemanticParser:
                 stuff = bool(pobjs) and all(self.lex.is_substance(c.lemma_.lower()) and any(
                     d.lower_ == "the" for d in c.children) for c in pobjs)     # "stir in the cheese", not "soak in water"
                 if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal)) or (
+                        # "plug in vacuum": a verb that takes no place, its particle right behind it
+                        p.lower_ == "in" and p.i == verb.i + 1 and pobjs and self.lex.phrasal(phrasal)
+                        and not self.lex.takes_place(lemma)) or (
                         p.lower_ == "for" and self.lex.has_verb(phrasal) and self.lex.seeks(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff):

@@ -38,18 +38,18 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
                 kind = lex.complex_preposition(" ".join(words))
                 if kind:
                     inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None)
-                    return "_".join(words), coordinated(inner) if inner is not None else [], kind
+                    return lex.preposition_name("_".join(words)), coordinated(inner) if inner is not None else [], kind
     if p.head.lower_ in NEXT_HEADS:
         kind = lex.complex_preposition(f"{p.head.lower_} {p.lower_}")
         if kind:
-            return f"{p.head.lower_}_{p.lower_}", coordinated(pobj) if pobj is not None else [], kind
+            return lex.preposition_name(f"{p.head.lower_}_{p.lower_}"), coordinated(pobj) if pobj is not None else [], kind
     if pobj is None:
         inner = next((c for c in p.children if c.dep_ == "prep"), None)
         if inner is not None:
             kind = lex.complex_preposition(f"{p.lower_} {inner.lower_}")
             if kind:
                 target = next((c for c in inner.children if c.dep_ == "pobj"), None)
-                return f"{p.lower_}_{inner.lower_}", coordinated(target) if target is not None else [], kind
+                return lex.preposition_name(f"{p.lower_}_{inner.lower_}"), coordinated(target) if target is not None else [], kind
         return p.lower_, [], "spatial"
     if pobj.pos_ in ("ADV", "ADJ") and not lex.has_noun(pobj.lower_):
         # "cut it in half/advmod diagonally/pobj", "fold it in half lengthwise/JJ": the parser took

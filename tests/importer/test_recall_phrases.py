@@ -283,3 +283,12 @@ def test_a_noun_the_parser_made_a_verb_behind_a_noun_heads_the_landmark(parse):
     """"on the door rack/VB": one place, the rack of the door; no command "rack"."""
     (ins,) = parse("put the spices on the door rack")
     assert _core(ins) == ("put", ("spice",), frozenset({("on", ("rack",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Take the bathmat off of the bathtub edge.", ("take", ("bath_mat",), frozenset({("off", ("edge",))}))),
+    ("Plug in vacuum.", ("plug_in", ("vacuum",), frozenset())),
+])
+def test_off_of_is_off_and_a_particle_before_a_bare_object(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
