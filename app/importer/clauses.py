@@ -58,6 +58,9 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
     # temperatures ("to 400 degrees F (200 degrees C)") derail the parse: read them off the text,
     # blank them out (offsets stay) and give them to the instruction they follow
     text, temperatures = Q.blank_temperatures(text)
+    # the run of blanks where a temperature was is a token of its own that derails the parse of what
+    # follows ("preheat your oven ... and line a tin"): one space, the others mapped back
+    text, squeezed = _squeeze_blanks(text, [o for o, _ in temperatures])
     main, asides, removed = S.split_parentheticals(text)
     built: list[_Instr] = []
     ante = antecedent
@@ -72,10 +75,25 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
         ante = _aside(parser, aside, offset, built, ante)
     built.sort(key=lambda b: b.offset)
     for offset, amount in temperatures:
-        host = [b for b in built if S.original_offset(b.offset, removed) < offset]
+        host = [b for b in built if S.original_offset(S.original_offset(b.offset, removed), squeezed) < offset]
         if host:
             host[-1].quantities.append(amount)
     return StepParse(tuple(b.freeze() for b in built), ante)
+
+
+def _squeeze_blanks(text: str, where: list[int]) -> tuple[str, list[tuple[int, int]]]:
+    """The runs of spaces that hold one of the offsets ``where`` as one space, and the removed spans
+    (offset in the new text, characters removed)."""
+    out, removed, pos, shift = [], [], 0, 0
+    for m in re.finditer(r" {2,}", text):
+        if not any(m.start() <= w < m.end() for w in where):
+            continue
+        out.append(text[pos:m.start() + 1])
+        removed.append((m.start() + 1 - shift, len(m.group()) - 1))
+        shift += len(m.group()) - 1
+        pos = m.end()
+    out.append(text[pos:])
+    return "".join(out), removed
 
 
 def _plain_letters(text: str) -> str:

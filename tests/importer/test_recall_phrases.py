@@ -292,3 +292,10 @@ def test_a_noun_the_parser_made_a_verb_behind_a_noun_heads_the_landmark(parse):
 def test_off_of_is_off_and_a_particle_before_a_bare_object(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_command_behind_a_temperature_is_still_read(parse):
+    preheat, line = parse("Preheat your oven to 375 degrees and line a muffin tin with paper liners.")
+    assert [(q.value, q.unit) for q in preheat.quantities] == [(375, "fahrenheit")]
+    assert _core(line) == ("line", ("tin",), frozenset({("with", ("liner",))}))
+    assert line.quantities == ()
