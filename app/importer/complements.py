@@ -42,7 +42,9 @@ def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
     object lets happen (to the thing in view)."""
     if lemma not in _LETTING or any(c.dep_ == "dobj" for c in verb.children):
         return None
-    return next((c for c in verb.children if c.dep_ in ("xcomp", "advcl", "ccomp") and c.pos_ == "VERB"
+    # ("let cool/JJ in the pan": the tagger's adjective is the base-form verb)
+    return next((c for c in verb.children if (c.dep_ in ("xcomp", "advcl", "ccomp") and c.pos_ == "VERB"
+                                              or c.dep_ in ("acomp", "oprd") and c.i == verb.i + 1)
                  and c.i > verb.i and lex.is_base_verb(c.lower_)
                  and not any(s.dep_ in ("nsubj", "nsubjpass") for s in c.children)), None)
 

@@ -107,3 +107,9 @@ def test_a_written_thing_is_still_a_thing_acted_on(importer, text, lemma, object
 @pytest.mark.parametrize("text", ["Have fun baking!", "Take your time.", "Give it a try."])
 def test_an_action_on_no_thing_is_no_command(importer, text):
     assert _commands(importer, text) == ()
+
+
+def test_let_cool_with_no_object_is_cooling(importer):
+    (remove, let) = _commands(importer, "Remove from the oven and let cool in the pan for 5 minutes.")
+    assert (let.verb.lemma, let.complement, let.action) == ("let", Word("cool", "VERB"), "CoolingProcess")
+    assert (let.time.value, let.time.unit) == (5, "minute")
