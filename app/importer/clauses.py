@@ -30,7 +30,7 @@ from spacy.tokens import Doc, Span, Token
 
 from app.importer import quantity as Q
 from app.importer import syntax as S
-from app.importer.lexicon import PHYSICAL
+from app.importer.lexicon import PHYSICAL, read_words
 from app.importer.verbs import NARRATORS
 from app.importer.articles import Articled, articled
 from app.importer.prepare import prepare_doc
@@ -208,10 +208,14 @@ def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delt
     return ante
 
 
+def _arguments(b: _Instr, of: bool = True) -> list[str]:
+    """The lemmas of an instruction's objects and landmarks (with those of "of" phrases or not)."""
+    return [o.noun.lemma for o in [*b.objects, *(o for w, objs in b.preps if of or w != "of" for o in objs)]]
+
+
 def _grounding(found: list[_Instr], physical) -> int:
     """How well a parse's commands are grounded: their objects and landmarks that are things."""
-    words = [o.noun.lemma for b in found for o in [*b.objects, *(o for w, objs in b.preps if w != "of" for o in objs)]]
-    return sum(1 for w in words if physical(w))
+    return sum(1 for b in found for w in _arguments(b, of=False) if physical(w))
 
 
 def _accepted(found: list[_Instr], physical=None) -> bool:
@@ -222,8 +226,7 @@ def _accepted(found: list[_Instr], physical=None) -> bool:
     if head is None:
         return False
     if physical is not None:
-        words = [o.noun.lemma for o in head.objects] + [o.noun.lemma for _, objs in head.preps for o in objs]
-        return any(physical(w) for w in words)
+        return any(physical(w) for w in _arguments(head))
     return bool(head.objects or head.preps or head.time or all(
         t.pos_ in ("ADV", "PUNCT", "SPACE") for t in head.verb.doc[head.verb.i + 1:]))
 
@@ -348,10 +351,7 @@ def _share_raised_objects(doc: Doc, pieces: list[tuple[int, int]], found: list[l
 
 @functools.lru_cache(maxsize=1)
 def _line_labels() -> frozenset[str]:
-    words: set[str] = set()
-    for line in _LABELS_PATH.read_text(encoding="utf-8").splitlines():
-        words.update(line.split("#", 1)[0].split())
-    return frozenset(words)
+    return read_words(_LABELS_PATH)
 
 
 def _advice_label(doc: Doc) -> bool:

@@ -24,7 +24,7 @@ from app.importer.types import Word
 CAUSATIVES = {"let", "allow", "leave", "have", "make", "keep"}   # "let them cool for 5 minutes"
 SMALL_SUBJECTS = {"nsubj", "npadvmod"}    # "pat the chicken/npadvmod dry": the parser's guess at a small clause
 _QUESTION_MARKS = {"if", "whether"}
-_LETTING = {"let", "allow", "leave"}    # a causative that may drop its object: "allow to cool"
+LETTING = frozenset({"let", "allow", "leave"})    # a causative that may drop its object: "allow to cool"
 
 
 def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
@@ -40,7 +40,7 @@ def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
 def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
     """"allow to stand for 15 minutes", "leave to marinate": the verb of what a causative with no
     object lets happen (to the thing in view)."""
-    if lemma not in _LETTING or any(c.dep_ == "dobj" for c in verb.children):
+    if lemma not in LETTING or any(c.dep_ == "dobj" for c in verb.children):
         return None
     # ("let cool/JJ in the pan": the tagger's adjective is the base-form verb)
     return next((c for c in verb.children if (c.dep_ in ("xcomp", "advcl", "ccomp") and c.pos_ == "VERB"

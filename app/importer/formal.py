@@ -13,6 +13,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Callable
 
+from app.importer.complements import LETTING
 from app.importer.types import (ActionInstance, ImportFailure, Instr, Obj, ObjectInstance,
                                 SpatialRelation)
 
@@ -98,7 +99,6 @@ class FormalBuilder:
 
 
 _NOT_GOALS = frozenset({"source", "instrument", "time", "part"})
-LETTING = frozenset({"let", "allow", "leave"})
 LEFT_ALONE = "LeavingAsIs"
 
 

@@ -29,6 +29,14 @@ _PHYSICAL_VERBS = frozenset({"verb.contact", "verb.motion", "verb.change", "verb
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 
 
+def read_words(path: Path) -> frozenset[str]:
+    """The words of a word-list data file: whitespace separated, '#' starts a comment."""
+    words: set[str] = set()
+    for line in path.read_text(encoding="utf-8").splitlines():
+        words.update(line.split("#", 1)[0].split())
+    return frozenset(words)
+
+
 @functools.lru_cache(maxsize=1)
 def _prepositions() -> dict[str, str]:
     return {words: kind for words, (kind, _) in _preposition_rows().items()}

@@ -27,6 +27,8 @@ from typing import Iterable, Mapping
 
 from nltk.stem import PorterStemmer
 
+from app.importer.lexicon import read_words
+
 STOPWORDS_PATH = Path(__file__).with_name("data") / "context_stopwords.txt"
 HOWTO_WEIGHT = 0.4      # a word elsewhere in the how-to, against one in the instruction itself ...
 HOWTO_CAP = 1.0         # ... and at most this much for all of them (the title and other steps
@@ -37,10 +39,7 @@ _WORD = re.compile(r"[a-z]+")
 
 
 def stopwords() -> frozenset[str]:
-    words = set()
-    for line in STOPWORDS_PATH.read_text(encoding="utf-8").splitlines():
-        words.update(line.split("#", 1)[0].split())
-    return frozenset(words)
+    return read_words(STOPWORDS_PATH)
 
 
 class ContextModel:
