@@ -100,7 +100,10 @@ def _slot(tokens, k: int, words, lex: Lexicon) -> bool:
     if k == 1 and lex.is_base_verb(prev) or prev in words["preposition"]:
         return True
     if k >= 2 and lex.complex_preposition(f"{tokens[k - 2].lower_} {prev}"):
-        return True     # "next to sink", "out of fridge"
+        # "next to sink", "out of fridge"; but "push the lever up to lock it": an infinitive with
+        # its own object, not "up to" a lock
+        after = tokens[k + 1].lower_ if k + 1 < len(tokens) else ""
+        return not (prev == "to" and lex.is_base_verb(tokens[k].lower_) and after in words["opener"])
     if prev == "to":
         # "to right of"; "to bowl" where the word is mostly a noun and no object follows it (not the
         # infinitive of "to remove stubborn dirt", "allow it to rest")

@@ -354,6 +354,13 @@ class Lexicon:
         word = tok.lower_
         return len(self.wn.synsets(word, "a")) + len(self.wn.synsets(word, "s")) > len(self.wn.synsets(word, "n"))
 
+    def adverb_only(self, tok: Token) -> bool:
+        """"store it indoors/NNS": a bare word the tagger took for a noun that WordNet knows as an
+        adverb and in no noun sense (of the word or its singular)."""
+        if tok.pos_ != "NOUN" or any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in tok.children):
+            return False    # ("all of the toys", "any that are brown" name things)
+        return self.has_adverb(tok.lower_) and not self.wn.synsets(tok.lower_, "n")
+
     def is_substance(self, lemma: str) -> bool:
         names = self.lexnames(self.noun_lemma(lemma), top=1)
         return bool(names) and names[0] in ("noun.substance", "noun.food")

@@ -152,7 +152,8 @@ class SemanticParser:
                      and S.after_verb_or_object(verb, c) and not S.heads_complex_preposition(c, self.lex)
                      and not any(S.absolute_with(w) for w in verb.children if w.dep_ == "prep" and w.i < c.i)
                      or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
-                         and self.lex.phrasal(f"{lemma}_{c.lower_}"))]    # "turn the grill on"
+                         and self.lex.phrasal(f"{lemma}_{c.lower_}"))    # "turn the grill on"
+                     or c.dep_ == "dobj" and S.noun_before_particle(c, self.lex) is not None]
         # "put the screen back/advmod<first first": a particle the parser hung on the adverb behind it
         particles += [g for c in verb.children if c.dep_ == "advmod" and c.lower_ not in S.PARTICLE_ADVERBS
                       for g in c.children if g.dep_ == "advmod" and g.i == c.i - 1 and g.lower_ in S.PARTICLE_ADVERBS
@@ -217,6 +218,8 @@ class SemanticParser:
                         and not self.lex.is_substance(tok.lemma_.lower()):
                     continue        # "leave whole": an object complement, not a thing acted on ("turn on light",
                     #                 "pour liquid onto it" are)
+                if d.dep_ != "pobj" and self.lex.adverb_only(tok):
+                    continue        # "store it indoors": where, not what
                 for obj, qtoks in self.objects.build_all(tok, b, ante):
                     b.objects.append(obj)
                     b.quantity_tokens |= qtoks

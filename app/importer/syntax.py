@@ -83,7 +83,7 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
         below = next((c for c in pobj.children if (c.pos_ in ("NOUN", "PROPN") or lex.has_noun(c.lower_))
                       and c.i < pobj.i), None)
         pobj = below if below is not None else pobj
-    return p.lower_, coordinated(noun_head(pobj)), lex.complex_preposition(p.lower_) or "spatial"
+    return p.lower_, coordinated(noun_head(pobj, lex)), lex.complex_preposition(p.lower_) or "spatial"
 
 
 _NOUN_PREPS = frozenset({"with", "in", "into", "on", "onto", "over"})   # not "by wiping the surface"
@@ -104,11 +104,23 @@ def elliptic_condition(p: Token) -> bool:
     return any(c.dep_ in ("advmod", "mark") and c.lower_ in CONDITION_MARKS and c.i < p.i for c in p.children)
 
 
-def noun_head(tok: Token) -> Token:
+def noun_head(tok: Token, lex: Lexicon) -> Token:
     """ "in a nonstick frying pan" parsed as nonstick + acl "frying pan": a noun cannot head a
-    clause, so the noun right behind is the phrase's head and the first word its modifier."""
+    clause, so the noun right behind is the phrase's head and the first word its modifier ("the
+    cushions indoors/appos" is no kind of indoors)."""
     return next((c for c in tok.children if c.dep_ in ("acl", "appos") and c.pos_ in ("NOUN", "PROPN")
-                 and c.i == tok.i + 1 and not any(g.dep_ == "det" for g in c.children)), tok)
+                 and c.i == tok.i + 1 and not any(g.dep_ == "det" for g in c.children)
+                 and not lex.adverb_only(c)), tok)
+
+
+def noun_before_particle(dobj: Token, lex: Lexicon) -> Token | None:
+    """"Pull the dipstick/JJ/amod out/dobj": a word the small model does not know, read as an
+    adjective of the particle behind it.  When WordNet knows it only as a noun, it is the object
+    (and the particle the verb's); the noun, else None."""
+    if dobj.lower_ not in PARTICLE_ADVERBS:
+        return None
+    return next((c for c in dobj.children if c.dep_ == "amod" and c.i == dobj.i - 1 and c.is_alpha
+                 and lex.has_noun(c.lower_) and not lex.has_adjective(c.lower_)), None)
 
 
 def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
@@ -117,6 +129,9 @@ def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
     subject right behind the command is; "wipe the counter/compound dry/dobj": an adjective heads no
     object, the noun before it does (complements.py keeps the state)."""
     nxt = dobj.doc[dobj.i + 1] if dobj.i + 1 < len(dobj.doc) else None
+    noun = noun_before_particle(dobj, lex)
+    if noun is not None:
+        return noun
     if dobj.lower_ in POSITIONS and nxt is not None and nxt.pos_ == "VERB" and nxt.dep_ in ("acl", "dobj", "advcl", "xcomp") \
             and lex.has_noun(nxt.lower_):
         return nxt      # "fold the bottom/dobj flap/VBN up": the position names which flap
@@ -140,7 +155,7 @@ def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
                         and c.left_edge.i == verb.i + 1), None)
         if subject is not None:
             return subject
-    return noun_head(dobj)
+    return noun_head(dobj, lex)
 
 
 def split_parentheticals(text: str) -> tuple[str, list[tuple[int, str]], list[tuple[int, int]]]:

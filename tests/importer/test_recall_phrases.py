@@ -683,3 +683,31 @@ def test_a_stuff_word_wordnet_knows_mostly_as_an_adjective_is_still_the_thing_po
 def test_a_second_place_that_is_furniture_or_an_appliance_is_the_action_s_too(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "to lock it": an infinitive with an object of its own, no "up to" a lock
+    ("Push the lever up to lock it.", ("push", ("lever",), frozenset())),
+    ("Pull the lever up to open the valve.", ("pull_up", ("lever",), frozenset())),
+])
+def test_an_infinitive_behind_a_particle_is_no_landmark(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+def test_a_noun_the_model_does_not_know_read_as_an_adjective_of_the_particle_is_the_object(parse):
+    """"Pull the dipstick/JJ/amod out/dobj": WordNet knows "dipstick" only as a noun."""
+    pulled, wiped, pushed = parse("Pull the dipstick out, wipe it with a rag and push it back in.")
+    assert _core(pulled) == ("pull_out", ("dipstick",), frozenset())
+    assert _core(wiped) == ("wipe", ("dipstick",), frozenset({("with", ("rag",))}))
+    assert [o.noun.lemma for o in pushed.objects] == ["dipstick"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Store the cushions indoors in a shed.", ("store", ("cushion",), frozenset({("in", ("shed",))}))),
+    # a quantifier is no adverb of place: "all of the toys" are things taken
+    ("Take out the bowl and all of the toys.", ("take_out", ("bowl", "toy"), frozenset())),
+])
+def test_a_word_wordnet_knows_only_as_an_adverb_is_no_thing_acted_on(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
