@@ -182,6 +182,11 @@ class SemanticParser:
                       if g.dep_ == "conj" and g.pos_ == "ADP" and any(x.dep_ in ("prep", "pobj") for x in g.children)]
         lemma, dobjs, small, taken = self._object_tokens(verb, lemma, bool(particles), prep_toks, forced_object)
         dobjs = [d for d in dobjs if all(d.i != g.i for _, g in landed)]
+        # "spread mulch 2 inches/dobj (5 cm) deep around/prep<inches the base": a measure behind the
+        # object says how deep, an amount; its phrases are the verb's
+        measures = [d for d in dobjs[1:] if S.dimension(d)]
+        dobjs = [d for d in dobjs if d not in measures]
+        prep_toks += [p for d in measures for p in d.children if p.dep_ == "prep" and p.lower_ != "of"]
         # "take the doormat outside": a direction the thing goes, a particle of the verb's use
         loose = loose or taken or next((c.lower_ for c in verb.children if c.dep_ == "advmod"
                                         and c.lower_ in S.DIRECTIONS and c.i > verb.i), None)
@@ -194,6 +199,9 @@ class SemanticParser:
             lemma = self._particle_on_object(lemma, dobjs, prep_toks)
         b = _Instr(verb=verb, lemma=lemma, offset=verb.idx, complement=C.complement(verb, lemma, small, self.lex),
                    particle=loose if "_" not in lemma else None)
+        measures += [c for c in verb.children if c.dep_ == "npadvmod" and S.dimension(c)]   # ("3 inches/npadvmod deep")
+        b.quantities += [q for d in measures for q in Q.measure(d)]
+        b.quantity_tokens |= {d.i for d in measures}    # (for the amount in the other unit, an aside)
         let = C.let_clause(verb, lemma, self.lex) if small is None else None
         prep_toks += [p for p in let.children if p.dep_ == "prep"] if let is not None else []   # "let stand for 5 minutes"
         b.gaps = S.gapped(verb, dobjs, prep_toks)   # "... and the plates in the bottom rack"

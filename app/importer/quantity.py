@@ -241,3 +241,14 @@ def duration(noun: Token) -> Quant | None:
                 if obj.dep_ == "pobj" and u is not None and u.kind == "time" and value is not None:
                     return Quant(value, u.name)
     return None
+
+
+def measure(tok: Token) -> list[Quant]:
+    """"2 inches (5 cm)": the amount a measure token gives, and the same amount in the other unit
+    the parser hung on it."""
+    out = []
+    for t in [tok, *(c for c in tok.children if c.dep_ == "appos")]:
+        unit, counted = unit_of(t), count_of(t)
+        if unit is not None and unit.kind == "amount" and counted is not None:
+            out.append(quant(counted[0], counted[1], unit.name))
+    return out

@@ -123,6 +123,22 @@ def noun_before_particle(dobj: Token, lex: Lexicon) -> Token | None:
                  and lex.has_noun(c.lower_) and not lex.has_adjective(c.lower_)), None)
 
 
+_DIMENSIONS = {"deep", "thick", "long", "wide", "high", "tall", "apart"}
+
+
+def dimension(tok: Token) -> bool:
+    """"spread mulch 2 inches/dobj (5 cm) deep": a measure followed by the dimension it gives (an
+    amount in parentheses between) says how deep, it is no thing acted on."""
+    unit = Q.unit_of(tok)
+    if unit is None or unit.kind != "amount" or not any(c.dep_ == "nummod" for c in tok.children):
+        return False
+    k, depth = tok.i + 1, 0
+    while k < len(tok.doc) and (depth or tok.doc[k].text == "("):
+        depth += {"(": 1, ")": -1}.get(tok.doc[k].text, 0)
+        k += 1
+    return k < len(tok.doc) and tok.doc[k].lower_ in _DIMENSIONS
+
+
 def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
     """The noun a direct object is about: "a nonstick/dobj frying pan/acl" (``noun_head``); "shake the
     bottle/nsubj head/VB,dobj down": a verb cannot be the object, the noun the parser made its

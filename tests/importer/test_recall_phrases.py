@@ -711,3 +711,10 @@ def test_a_noun_the_model_does_not_know_read_as_an_adjective_of_the_particle_is_
 def test_a_word_wordnet_knows_only_as_an_adverb_is_no_thing_acted_on(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_measure_behind_the_object_that_says_how_deep_is_an_amount_not_a_thing(parse):
+    """"spread mulch 3 inches/dobj (8 cm) deep": the inches are how deep, given in two units."""
+    (ins,) = parse("Spread mulch about 3 inches (8 cm) deep around the young tree.")
+    assert _core(ins) == ("spread", ("mulch",), frozenset({("around", ("tree",))}))
+    assert sorted((q.value, q.unit) for q in ins.quantities) == [(3.0, "inch"), (8.0, "centimeter")]
