@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Callable, Iterable
 
 from spacy.tokens import Doc, Token
 
+from app.importer import syntax as S
 from app.importer.lexicon import PHYSICAL, Lexicon
 from app.importer.types import Mention, Obj
 from app.kb.mapping import load_mapping
@@ -169,12 +170,19 @@ class Resolver:
         sent = pronoun.sent
         first = next((t for t in sent if t.lower_ == pronoun.lower_), pronoun)
         seen = {c.objs[0].noun.lemma for c in found if len(c.objs) == 1}
-        for t, o in self.named(pronoun.doc[sent.start: min(first.i, b.verb.i)]):
+        named = list(self.named(pronoun.doc[sent.start: min(first.i, b.verb.i)]))
+        by_token = {t.i: o for t, o in named}
+        for t, o in named:
             if o.noun.lemma not in seen:
                 seen.add(o.noun.lemma)
                 age = sum(1 for x in b.earlier if x.verb.doc is pronoun.doc and x.verb.i > t.i)
-                role = "subject" if t.dep_ in ("nsubj", "nsubjpass") else "introduced" if _introduced(t) else "named"
-                found.append(Candidate((o,), t.tag_ in PLURAL_TAGS, role, age))
+                head = S.coordination_head(t)
+                role = "subject" if head.dep_ in ("nsubj", "nsubjpass") else "introduced" if _introduced(head) else "named"
+                listed = [by_token[c.i] for c in S.coordinated(head) if c.i in by_token]
+                if t is head and len(listed) > 1:
+                    # "if the wood has cracks or holes, fill them": the things named together
+                    found.append(Candidate(tuple(listed), True, role, age))
+                found.append(Candidate((o,), t.tag_ in PLURAL_TAGS, "member" if len(listed) > 1 else role, age))
         if ante is not None and ante.mentions:
             # the previous step's things, each as old as its instruction there
             for m in ante.mentions:

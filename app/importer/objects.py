@@ -148,7 +148,8 @@ class ObjectBuilder:
     def named(self, tokens) -> Iterator[tuple[Token, Obj]]:
         """The physical things named among ``tokens`` (subjects, objects, landmarks), last first."""
         for t in reversed(list(tokens)):
-            if t.pos_ in ("NOUN", "PROPN", "ADJ") and t.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "attr"):
+            # (every noun of a list: "cracks or holes/conj")
+            if t.pos_ in ("NOUN", "PROPN", "ADJ") and S.coordination_head(t).dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "attr"):
                 obj, _ = self.build(t, None)
                 if obj is not None and (self.lex.physical(obj.noun.lemma) or not self.lex.has_noun(obj.noun.lemma)):
                     yield t, obj

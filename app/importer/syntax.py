@@ -206,6 +206,13 @@ def original_offset(offset: int, removed: list[tuple[int, int]]) -> int:
     return offset + sum(n for at, n in removed if at < offset)
 
 
+def coordination_head(tok: Token) -> Token:
+    """The first noun of the list ``tok`` is in (``tok`` itself when it is in none)."""
+    while tok.dep_ == "conj" and tok.head is not tok:
+        tok = tok.head
+    return tok
+
+
 def coordinated(tok: Token, stop: frozenset[int] | set[int] = frozenset()) -> list[Token]:
     """A noun and the nouns coordinated with it ("the tea, the milk and the sugar"), but none from
     ``stop`` on (the second object of a gapped clause)."""

@@ -259,3 +259,11 @@ def test_the_other_one_is_no_other_of_the_instruction_s_own_object(parser):
     ins = parser.parse_step("Move the brush over the stain with the other one.", ante).instructions[0]
     tools = [(o.noun.lemma, o.coref) for p in ins.preps if p.word == "with" for o in p.objects]
     assert tools and tools[0][1] and tools[0][0] != "brush"
+
+
+def test_them_after_a_list_named_in_a_leading_clause_is_every_thing_of_the_list(parse):
+    """"If the fence has gaps or holes, fill them": the gaps and the holes, not the gaps alone."""
+    filled, sanded = parse("If the fence has gaps or holes, fill them with putty and sand them once it is dry.")
+    assert sorted(o.noun.lemma for o in filled.objects) == ["gap", "hole"]
+    assert sorted(o.noun.lemma for o in sanded.objects) == ["gap", "hole"]
+    assert all(o.coref for o in filled.objects)
