@@ -93,6 +93,9 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
 _ALTERNATIVE = re.compile(r"(?i)\b(\w+)\s+(?:instead\s+of|rather\s+than)\s+(?:(?:a|an|the|some)\s+)?(\w+)[^,.;:!?()]*")
 
 
+_REASON = re.compile(r"(?i),\s*because\b[^.;:!?()]*?(?=,\s*(?:and|then)\b|[.;:!?()]|$)")
+
+
 _OPTIONAL = re.compile(r"(?i),\s*if\s+(?:you\s+(?:like|wish|want|prefer)|desired|needed|necessary|preferred)\s*,")
 
 
@@ -109,6 +112,13 @@ def _blank_alternatives(text: str, lex) -> tuple[str, list[int]]:
         start = m.start(0) + len(m.group(1))
         out = out[:start] + " " * (m.end() - start) + out[m.end():]
         where.append(start + 1)
+    # "never use the wrench on it, because its threads crack and hand-tight is enough": a reason
+    # commands nothing, and the small model may make its verb the sentence's root
+    for m in _REASON.finditer(out):
+        # (a reason that ends the text ends the sentence: "never fill a damp feeder, because ...")
+        end = "." if m.end() == len(out) else " "
+        out = out[:m.start()] + end + " " * (m.end() - m.start() - 1) + out[m.end():]
+        where.append(m.start() + 1)
     # "stir in the salt and, if you like, a teaspoon of honey": an aside that leaves the list whole
     for m in _OPTIONAL.finditer(out):
         out = out[:m.start()] + " " * (m.end() - m.start()) + out[m.end():]
@@ -358,6 +368,11 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
         nxt = doc[t.i + 1] if t.i + 1 < sent.end else None
         if _closing_verb(t, nxt, doc[j], parser.lex) and any(_read_as_verb(parser, cue, t, sent) for cue in (PROMPT, _MODAL_CUE)):
             out.append(t)   # "Rinse the cups and dry.", "Put the plates on the table and wash."
+            continue
+        opening = next((w for w in sent if w.is_alpha), None)
+        if then and doc[j + 1].text == "," and t.tag_ == "VB" and opening is not None and opening.pos_ != "VERB" \
+                and parser.lex.is_base_verb(opening.lower_) and t.is_ancestor(opening):
+            out.append(t)   # "Tug/NNP the blade/nsubj<lower gently, then lower the arm": the first command missed
             continue
         if t.pos_ not in ("NOUN", "PROPN", "X", "INTJ") and not (t.pos_ == "ADJ" and (
                 then or not parser.lex.has_adjective(t.lower_) or nxt is not None and (nxt.pos_ in ("DET", "PRON") or nxt.like_num))):

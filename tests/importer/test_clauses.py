@@ -250,3 +250,23 @@ def test_an_optional_aside_leaves_the_list_whole(parse):
     assert _core(ins) == ("add", ("nut", "cinnamon"), frozenset())
     (ins,) = parse("Stir in the sugar and, if you like, a teaspoon of vanilla.")
     assert _core(ins)[1] == ("sugar", "vanilla")
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the reason's verb is the parser's root ("hand-tight is enough"); the command is still read
+    ("Never use pliers on a chrome tap, because its threads strip easily and hand-tight is enough.",
+     [("use", ("pliers",), frozenset({("on", ("tap",))}))]),
+    # a reason between two commands leaves the second one
+    ("Add the vinegar slowly, because it foams up, and season the sauce with salt.",
+     [("add", ("vinegar",), frozenset()), ("season", ("sauce",), frozenset({("with", ("salt",))}))]),
+    # a reason at the end of a line without a period
+    ("never fill a damp feeder, because wet seed goes mouldy", [("fill", ("feeder",), frozenset())]),
+])
+def test_a_reason_clause_commands_nothing_and_hides_no_command(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == expected
+
+
+def test_a_first_command_the_model_hung_below_the_command_behind_then_is_read(parse):
+    """"Tug/NNP the blade/nsubj<lower gently, then lower the arm": both commands."""
+    assert [_core(i) for i in parse("Tug the strap gently, then lower the lid onto the towel.")] == [
+        ("tug", ("strap",), frozenset()), ("lower", ("lid",), frozenset({("onto", ("towel",))}))]
