@@ -143,6 +143,9 @@ class Lexicon:
             physical = [c for c in self.wn._morphy(surface, "n") if self.physical(c)]
             if physical:
                 return physical[0]
+        if known and surface and known[0] != surface and surface in known and \
+                self._first_lexname(known[0]) not in PHYSICAL and self._plural_tool(surface):
+            return surface      # "shears": a tool of their own; a shear is first a deformation
         if known and surface and known[0] != surface:
             # "soles": spaCy's lemma "sol" (a colloid) is rarer than WordNet's other reading "sole"
             rival = max((c for c in self.wn._morphy(surface, "n") if c != known[0] and self.physical(c)),
@@ -155,6 +158,18 @@ class Lexicon:
         if found:
             return found
         return self._split_compound(surface or lemma) or self._respelled(surface or lemma) or lemma
+
+    def _first_lexname(self, word: str) -> str | None:
+        """The lexicographer file of WordNet's first noun sense written as ``word`` itself."""
+        return next((s.lexname() for s in self.wn.synsets(word, "n")
+                     if word in {x.name().lower() for x in s.lemmas()}), None)
+
+    def _plural_tool(self, word: str) -> bool:
+        """WordNet's first sense written as ``word`` is a tool ("shears", "pliers"; not "quarters", a
+        dwelling, nor "boards", a stage)."""
+        first = next((s for s in self.wn.synsets(word, "n") if word in {x.name().lower() for x in s.lemmas()}), None)
+        return first is not None and any(h.name() in ("tool.n.01", "implement.n.01")
+                                         for h in first.closure(lambda x: x.hypernyms()))
 
     def _respelled(self, word: str) -> str | None:
         """A word WordNet knows in no part of speech that is a household noun (a sense with a

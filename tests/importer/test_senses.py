@@ -284,3 +284,25 @@ def test_things_of_repairs_and_the_garage_map_to_concepts(text, lemma, concept):
 def test_garden_and_plumbing_nouns_take_their_household_sense(text, lemma, synset):
     (ins,), _ = get_importer().instructions(text)
     assert (ins.objects[0].noun.lemma, ins.objects[0].noun.synset) == (lemma, synset)
+
+
+@pytest.mark.parametrize("text, lemma, action", [
+    ("Take the old faucet apart.", "take_apart", "SeparatingSomething"),       # "apart" is the verb's particle
+    ("Loosen the wing nut with the wrench.", "loosen", "SeparatingSomething"),  # comes apart, not open
+    ("Open the outdoor tap.", "open", "TurningOnWater"),                        # a tap opened lets water run
+    ("Close the tap in the kitchen.", "close", "TurningOffWater"),
+    ("Mow the back lawn.", "mow", "Pruning"),
+    ("Cut the tall grass by the fence.", "cut", "Pruning"),                     # a living plant cut back
+    ("Cut the bread into slices.", "cut", "CuttingInPieces"),                   # food is no plant pruned
+])
+def test_diy_and_garden_actions_are_the_ones_the_golds_agree_on(text, lemma, action):
+    (ins, *_), _ = get_importer().instructions(text)
+    assert (ins.verb.lemma, ins.action) == (lemma, action)
+
+
+def test_a_plural_tool_wordnet_lists_under_its_plural_keeps_it():
+    """"shears" is a tool; spaCy's lemma "shear" is first a deformation (but "quarters" stay quarters)."""
+    (ins,), _ = get_importer().instructions("Take the shears out of the vise.")
+    assert (ins.objects[0].noun.lemma, ins.objects[0].noun.concept) == ("shears", "Scissors")
+    (cut,), _ = get_importer().instructions("Cut the apple into quarters.")
+    assert cut.preps[0].objects[0].noun.lemma == "quarter"

@@ -668,6 +668,9 @@ refinements:
   - {from: [TurningOffPoweredDevice], to: TurningOffHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
   - {from: [TurningOnPoweredDevice], to: TurningOnWater, object_is_a: [Tap-FlowControlDevice, Water]}
   - {from: [TurningOffPoweredDevice], to: TurningOffWater, object_is_a: [Tap-FlowControlDevice, Water]}
+  # (a tap opened lets the water run; one closed stops it)
+  - {from: [OpeningSomething], exact: true, to: TurningOnWater, object_is_a: [Tap-FlowControlDevice]}
+  - {from: [ClosingSomething], exact: true, to: TurningOffWater, object_is_a: [Tap-FlowControlDevice]}
   # ("turn the burner to high" switches it on; "turn the heat down to low" only sets the heat: no device)
   - {from: [ControllingAPhysicalDevice], to: TurningOnHeatingDevice, object_is_a: [HeatingElement, HeatingDevice, CookingRange, Oven, Kettle], goal_is_a: [HeatLevel]}
   - {from: [IntrinsicStateChangeEvent, CausingToBeInACertainCondition, HeatingProcess], to: Boiling, goal_is_a: [BoilingPoint]}
@@ -689,6 +692,8 @@ refinements:
   # cutting or slicing something off or from something is cutting off a piece ("cut the florets off the stalk")
   - {from: [CuttingSomething, CuttingInPieces], exact: true, to: CuttingOffAPiece, prepositions: ["off", "off_of", "from"]}
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion, Bread-Slice]}
+  # cutting a living plant (grass, a bush) is pruning it; cutting food is not
+  - {from: [CuttingSomething], exact: true, to: Pruning, object_is_a: [Plant]}
   # pulling something out of or off something is taking it away from there
   - {from: [PullingAnObject], exact: true, to: RemovingSomething, prepositions: ["out_of", "off", "off_of", "from"]}
   # pushing something into something is putting it there ("push the stick into the mold")
