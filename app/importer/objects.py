@@ -127,7 +127,8 @@ class ObjectBuilder:
                 objs = tuple(o for o in (self.build(lm, ante, depth + 1)[0] for lm in landmarks) if o is not None)
                 if kind == "spatial" and objs:
                     preps.append(Prep(word, objs))
-        return Obj(Word(lemma, "NOUN"), adjectives, tuple(preps), amount), ({tok.i} if amount else set())
+        plural = tok.tag_ in ("NNS", "NNPS") and tok.lower_ != lemma
+        return Obj(Word(lemma, "NOUN", plural=plural), adjectives, tuple(preps), amount), ({tok.i} if amount else set())
 
     def build_all(self, tok: Token, b, ante: Obj | None, place: bool = False) -> list[tuple[Obj, set[int]]]:
         """``build`` for an object or landmark of instruction ``b`` that may be a pronoun: that

@@ -52,6 +52,7 @@ _W_INCORPORATE, _ADDING = 4.0, "AddingSth"   # "stir in the butter" (a particle 
 _MIXING = ("Mixing", "Stirring")                # ... by a way of mixing ("whisk in", "beat in", "fold in")
 _W_PREF = 1.5   # a misfit of the ontology's selectional preferences (the action's usual objects, goals)
 _W_SEL = 1.0    # a noun sense that fits what the chosen verb sense usually acts on
+_W_MASS = 2.0   # a substance sense of a noun written in the plural
 _NOUN_ALPHA = 1.0   # pseudo-annotations of each household sense of a noun ...
 _GAMMA = 1.5        # ... reweighted by exp(_GAMMA * context fit)
 _QUALITY_ENDINGS = ("ness", "ity")
@@ -106,7 +107,7 @@ class SenseDisambiguator:
         direct = self.mapping.concepts_for_synset(synset)
         return bool(direct) and self.onto.has_class(direct[0]) and self.onto.is_household(direct[0])
 
-    def noun(self, lemma: str, local: tuple[str, ...] = (), prefer: tuple[str, ...] = ()) -> Word:
+    def noun(self, lemma: str, local: tuple[str, ...] = (), prefer: tuple[str, ...] = (), plural: bool = False) -> Word:
         """The noun's sense: learned counts, household concepts, WordNet's order.  Each household
         sense gets ``_NOUN_ALPHA`` pseudo-annotations (half for a sense right under a household
         class: "doormat" the mat), so one how-to's baster bulb doesn't make every later bulb one;
@@ -114,8 +115,9 @@ class SenseDisambiguator:
         well each fits the instruction's words ``local`` and the how-to's (``sense_context.py``),
         so a pot among soil and plants is a flowerpot even if the training how-tos only ever
         cooked in pots.  ``prefer``: classes the verb's action usually acts on ("drink the
-        coffee" is the beverage)."""
-        key = (lemma, local, prefer)
+        coffee" is the beverage).  A noun written in the plural is no mass: "dry the glasses" are
+        drinking glasses, not the material."""
+        key = (lemma, local, prefer, plural)
         if key in self._noun_cache:
             return self._noun_cache[key]
         cands = [s.name() for s in self.wn.synsets(lemma, "n")]
@@ -130,6 +132,8 @@ class SenseDisambiguator:
         scored = []
         for rank, name in enumerate(cands):
             score = _W_LEARNED * learned[name] + _W_MAPPED * household[name] + 1.0 / (rank + 1)
+            if plural and self.wn.synset(name).lexname() == "noun.substance":
+                score -= _W_MASS
             if prefer and household[name]:
                 concept = self.concept(name)
                 score += _W_SEL * (concept is not None and any(self.onto.is_a(concept, c) for c in prefer))
@@ -137,13 +141,13 @@ class SenseDisambiguator:
         scored.sort(reverse=True)
         ranked = tuple(n for _, _, n in scored)
         best = ranked[0] if ranked else None
-        word = Word(lemma, "NOUN", best, self.concept(best), ranked)
+        word = Word(lemma, "NOUN", best, self.concept(best), ranked, plural)
         self._noun_cache[key] = word
         return word
 
     def obj(self, o: Obj, local: tuple[str, ...] = (), prefer: tuple[str, ...] = ()) -> Obj:
         o = self._decompose(o, local)
-        noun = self.noun(o.noun.lemma, local, prefer)
+        noun = self.noun(o.noun.lemma, local, prefer, o.noun.plural)
         if noun.synset:
             noun = replace(noun, concept=self._concept_for_modifiers(noun, o.adjectives))
         return replace(o, noun=noun, preps=tuple(self.prep(p, local) for p in o.preps))
@@ -216,9 +220,9 @@ class SenseDisambiguator:
         for rank, name in enumerate(cands):
             concept = self._action_concept(name, lemma)
             learned = self.counts.share(self.counts.verb, lemma, name)
-            learned_prep = sum(self.counts.share(by_prep, p, name) if by_kind is None or k == p and k not in by_kind
-                               else self.counts.share(by_kind, k, name) for k, p in zip(keys, preps)) / len(preps)
-            score = _W_LEARNED * (learned + learned_prep) / 2 + 1.0 / (rank + 1)
+            learned_prep = sum(self._given(by_prep, p, name, learned) if by_kind is None or k == p and k not in by_kind
+                               else self._given(by_kind, k, name, learned) for k, p in zip(keys, preps)) / len(preps)
+            score = _W_LEARNED * learned_prep + 1.0 / (rank + 1)
             if concept is not None:
                 score += _W_MAPPED + _W_PREP * self._prep_fit(concept, preps)
                 # the ontology's completeness check as evidence: "set the table" (no goal) is not
@@ -238,6 +242,18 @@ class SenseDisambiguator:
         if incorporated and best and self._incorporates(best, (_ADDING, *_MIXING)):
             concept = next((c for c in self._action_concepts(best) if self.onto.is_a(c, _ADDING)), _ADDING)
         return Word(lemma, "VERB", best, concept, ranked)
+
+    @staticmethod
+    def _given(table: dict, key: str, synset: str, prior: float) -> float:
+        """The sense's share among the verb's annotations with this preposition key, smoothed
+        towards its share among all the verb's annotations (the prior) by one pseudo-count: a key
+        seen twice with a sense outweighs a prior learned from other keys ("set the timer" with no
+        place is setting a device, though most settings are puttings).  The verb sense is tied to
+        its prepositions, as paper 001's disambiguator has it."""
+        row = table.get(key) or {}
+        if not row:
+            return prior / 2    # (a key never seen says nothing: the prior, at half weight)
+        return (row.get(synset, 0) + prior) / (sum(row.values()) + 1)
 
     def _incorporates(self, synset: str, kinds: tuple[str, ...]) -> bool:
         return any(self.onto.is_a(c, k) for c in self._action_concepts(synset) for k in kinds)
@@ -427,7 +443,7 @@ def is_blind(gold_path: str) -> bool:
 def main(argv: list[str] | None = None) -> None:
     """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
     shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
-    ``tests/fixtures/importer/heldout`` and ``dev2`` to ``dev11`` -- never from a blind set
+    ``tests/fixtures/importer/heldout`` and ``dev2`` to ``dev16`` -- never from a blind set
     (``heldout2`` and later: refused, by the first line of the README beside the gold file)."""
     import sys
 

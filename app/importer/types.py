@@ -29,6 +29,7 @@ class Word:
     synset: str | None = None       # NLTK-style name, "put.v.01"
     concept: str | None = None      # KnowRob/Cyc class name, "DrinkingMug"
     candidates: tuple[str, ...] = ()  # all synsets WordNet offered, best first
+    plural: bool = False            # a noun written in the plural ("glasses": no mass of glass)
 
 
 @dataclass(frozen=True)

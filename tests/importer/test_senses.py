@@ -306,3 +306,22 @@ def test_a_plural_tool_wordnet_lists_under_its_plural_keeps_it():
     assert (ins.objects[0].noun.lemma, ins.objects[0].noun.concept) == ("shears", "Scissors")
     (cut,), _ = get_importer().instructions("Cut the apple into quarters.")
     assert cut.preps[0].objects[0].noun.lemma == "quarter"
+
+
+def test_a_sense_seen_with_the_instruction_s_preposition_key_outweighs_the_verb_s_prior(untrained):
+    """Eleven settings are puttings (one with no place), two with no place set a device: "set the timer"
+    (no place) is setting the device, "set the vase on the shelf" still a putting."""
+    def record(synset, obj, preps):
+        return {"instructions": [{"verb": {"lemma": "set", "synset": synset}, "objects": [
+            {"lemma": obj, "synset": f"{obj}.n.01"}], "preps": preps}]}
+    on_shelf = [{"prep": "on", "objects": [{"lemma": "shelf", "synset": "shelf.n.01"}]}]
+    counts = train([record("put.v.01", "vase", on_shelf)] * 10 + [record("put.v.01", "lid", [])]
+                   + [record("set.v.08", "timer", [])] * 2)
+    trained = SenseDisambiguator(untrained.wn, untrained.mapping, untrained.onto, untrained.stats, counts)
+    assert trained.annotate(_instr("set", ["timer"])).verb.synset == "set.v.08"
+    assert trained.annotate(_instr("set", ["vase"], [("on", "shelf")])).verb.synset == "put.v.01"
+
+
+def test_a_noun_written_in_the_plural_is_no_substance(untrained):
+    """"dry the glasses with a towel": drinking glasses, even where the words around fit the material."""
+    assert untrained.noun("glass", ("dry", "towel"), plural=True).synset == "glass.n.02"
