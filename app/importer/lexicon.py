@@ -350,10 +350,10 @@ class Lexicon:
 
     def sweep_nouns(self, a: str, b: str) -> bool:
         """"from side to side", "from top to bottom", "from head to toe": the same word twice, or
-        two words whose first WordNet sense is a position or a body part."""
+        two words one of whose first two WordNet senses is a position or a body part ("from right
+        to left": a right is first a title, then the side)."""
         def position(w: str) -> bool:
-            senses = self.wn.synsets(w, "n")
-            return bool(senses) and senses[0].lexname() in ("noun.location", "noun.body")
+            return any(s.lexname() in ("noun.location", "noun.body") for s in self.wn.synsets(w, "n")[:2])
         return a.isalpha() and b.isalpha() and (a == b or position(a) and position(b))
 
     def resulting_state(self, tok: Token) -> bool:

@@ -563,14 +563,23 @@ def bare_range(p: Token, lex) -> Token | None:
         ok = pobj is not None and pobj.tag_ == "NN" and not any(
             c.dep_ in ("det", "poss", "nummod", "amod", "compound") for c in pobj.children)
         return pobj if ok else None
-    start = bare(p) if p.lower_ == "from" else None
-    if start is None:
+    if p.lower_ != "from":
         return None
-    # ("in half from/prep<half top to/prep<fold bottom": the parser may hang the "to" anywhere)
-    nxt = p.doc[start.i + 1] if start.i + 1 < len(p.doc) else None
-    to = nxt if nxt is not None and nxt.lower_ == "to" and nxt.dep_ == "prep" else None
-    end = bare(to)
-    return to if end is not None and lex.sweep_nouns(start.lower_, end.lower_) else None
+    start = bare(p)
+    if start is not None:
+        # ("in half from/prep<half top to/prep<fold bottom": the parser may hang the "to" anywhere)
+        nxt = p.doc[start.i + 1] if start.i + 1 < len(p.doc) else None
+        to = nxt if nxt is not None and nxt.lower_ == "to" and nxt.dep_ == "prep" else None
+        end = bare(to)
+        if end is not None and lex.sweep_nouns(start.lower_, end.lower_):
+            return to
+    # ("from corner to/aux corner/VB", "from right/RB to left": the parser broke the range; the
+    # words say it)
+    doc, k = p.doc, p.i
+    if k + 3 < len(doc) and doc[k + 2].lower_ == "to" and (k + 4 == len(doc) or doc[k + 4].lower_ != "of") \
+            and lex.sweep_nouns(doc[k + 1].lower_, doc[k + 3].lower_):
+        return doc[k + 2]
+    return None
 
 
 PLACING_VERBS = frozenset({"put", "place", "set", "lay", "stand"})

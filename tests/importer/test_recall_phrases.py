@@ -718,3 +718,16 @@ def test_a_measure_behind_the_object_that_says_how_deep_is_an_amount_not_a_thing
     (ins,) = parse("Spread mulch about 3 inches (8 cm) deep around the young tree.")
     assert _core(ins) == ("spread", ("mulch",), frozenset({("around", ("tree",))}))
     assert sorted((q.value, q.unit) for q in ins.quantities) == [(3.0, "inch"), (8.0, "centimeter")]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the parser made "to corner" an infinitive and "right" an adverb: the words still say how it sweeps
+    ("Fold the cloth from corner to corner to form a triangle.", ("fold", ("cloth",), frozenset())),
+    ("Rub the wax in from side to side until it shines.", ("rub", ("wax",), frozenset())),
+    ("Feed the ribbon through the loop from right to left.", ("feed", ("ribbon",), frozenset({("through", ("loop",))}))),
+    # two places with no article are a path, not a sweep
+    ("Move the pot from stove to sink.", ("move", ("pot",), frozenset({("from", ("stove",)), ("to", ("sink",))}))),
+])
+def test_from_one_position_to_another_is_a_manner_whatever_the_parse(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
