@@ -437,6 +437,8 @@ class Lexicon:
             return True     # "at room temperature", "at full power": a condition, no place
         if prep in ("out_of", "in", "by") and names[0] == "noun.attribute" and not set(names[:3]) & PHYSICAL:
             return True     # "move the chairs out of the way", "in the same way": a manner
+        if prep == "by" and names[0] in ("noun.cognition", "noun.attribute"):
+            return True     # "sort the toys by type", "by size", "by colour": how, not where
         if prep == "by" and self.by_body(landmark.lower_) and not any(c.dep_ in ("det", "poss", "amod") for c in landmark.children):
             return True     # "wash it by hand", "by eye": a bare body part behind "by" is the means
         # ("on the other end" is a place: a time only when that is the word's first sense)

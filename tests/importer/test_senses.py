@@ -325,3 +325,24 @@ def test_a_sense_seen_with_the_instruction_s_preposition_key_outweighs_the_verb_
 def test_a_noun_written_in_the_plural_is_no_substance(untrained):
     """"dry the glasses with a towel": drinking glasses, even where the words around fit the material."""
     assert untrained.noun("glass", ("dry", "towel"), plural=True).synset == "glass.n.02"
+
+
+@pytest.mark.parametrize("text, lemma, concept", [
+    ("Lift the plastic cover off the tap.", "cover", "Covering-Protective"),
+    ("Pull the plastic tab off the cartridge.", "tab", "Strip-Piece"),
+    ("Clean the metal terminal with a dry cloth.", "terminal", "ElectricalConnector"),
+    ("Wipe the window frame with a damp sponge.", "window_frame", "Frame-Structure"),
+])
+def test_household_things_outside_the_kitchen_are_known_to_the_ontology(text, lemma, concept):
+    (ins,), _ = get_importer().instructions(text)
+    noun = ins.objects[0].noun
+    assert (noun.lemma, noun.concept) == (lemma, concept)
+
+
+def test_by_a_kind_or_a_quality_is_how_things_are_sorted_not_where(parse):
+    """"sort the toys by type" (also with the article the telegraphic reading adds); "by the handle" is where it is held."""
+    from .conftest import core
+    (ins,) = parse("Sort the toys by type.")
+    assert core(ins) == ("sort", ("toy",), frozenset())
+    (held,) = parse("Lift the pot by the handles.")
+    assert core(held) == ("lift", ("pot",), frozenset({("by", ("handle",))}))

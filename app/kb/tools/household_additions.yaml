@@ -387,6 +387,14 @@ classes:
   Fastener: {parents: [PhysicalDevice], label: "screw, nail, bolt, nut, fastener"}
   Sealant: {parents: [HouseholdObject], label: "caulk, sealant, grout, spackle, putty, filler"}
   Vehicle-Household: {parents: [HouseholdObject], label: "bicycle, car"}
+  Covering-Protective: {parents: [HouseholdObject], label: "a cover that protects or closes something: a tap cover, a printer cover, a car hood, a cover plate"}
+  Fuel-Household: {parents: [LiquidTangibleThing], label: "petrol, gasoline, lamp oil, fuel"}
+  Cord-Flexible: {parents: [String-Cord], label: "a cord, a line, a rope, a lace"}
+  ElectricalConnector: {parents: [ElectricalComponent], label: "a connector, a terminal, a plug of a power cable"}
+  Strip-Piece: {parents: [ShapedPiece], label: "a strip or a tab of material: tape, fabric, plastic"}
+  Frame-Structure: {parents: [PartOfABuilding], label: "a window frame, a door frame"}
+  Shop-Retail: {parents: [RetailStore], label: "a petrol station, a pharmacy, a dry cleaner"}
+  Ground-Slope: {parents: [Ground-Outdoors], label: "a slope, a bank, a path"}
   Mattress: [FurniturePiece]
   Picture: {parents: [HouseholdObject], label: "picture, painting, photograph, poster"}
   Decoration: {parents: [HouseholdObject], label: "decoration, ornament"}
