@@ -294,6 +294,8 @@ def test_garden_and_plumbing_nouns_take_their_household_sense(text, lemma, synse
     ("Mow the back lawn.", "mow", "Pruning"),
     ("Cut the tall grass by the fence.", "cut", "Pruning"),                     # a living plant cut back
     ("Cut the bread into slices.", "cut", "CuttingInPieces"),                   # food is no plant pruned
+    ("Spray the cleaner onto the mirror.", "spray", "Spraying"),                # a jet of droplets
+    ("Thread the needle.", "thread", "PuttingSomethingIntoSomething"),
 ])
 def test_diy_and_garden_actions_are_the_ones_the_golds_agree_on(text, lemma, action):
     (ins, *_), _ = get_importer().instructions(text)
