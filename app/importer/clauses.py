@@ -369,6 +369,11 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
         if _closing_verb(t, nxt, doc[j], parser.lex) and any(_read_as_verb(parser, cue, t, sent) for cue in (PROMPT, _MODAL_CUE)):
             out.append(t)   # "Rinse the cups and dry.", "Put the plates on the table and wash."
             continue
+        if t.tag_ == "VB" and t.dep_ == "conj" and t.head.pos_ in ("NOUN", "PROPN") and t.head.dep_ == "pobj" \
+                and doc[t.i - 1].lower_ == "and" \
+                and any(c.dep_ == "dobj" for c in t.children):
+            out.append(t)   # "... with the scouring pad and hose/VB/conj<pad the grate down": a command hung on a noun
+            continue
         opening = next((w for w in sent if w.is_alpha), None)
         if then and doc[j + 1].text == "," and t.tag_ == "VB" and opening is not None and opening.pos_ != "VERB" \
                 and parser.lex.is_base_verb(opening.lower_) and t.is_ancestor(opening):

@@ -124,6 +124,8 @@ def _is_compound(lex: Lexicon, span: Span) -> bool:
     if initial and lex.is_base_verb(span[0].lower_) and not any(
             t.pos_ in ("VERB", "AUX") for t in span.sent if t.i >= span.end):
         return False    # "Flush toilet.", "Place mat on table": no other verb, so the first word is the command
+    if span[-1].lower_ in ("back", "up", "down", "out", "off", "over", "away") and span[-1].pos_ in ("ADV", "ADP", "PART"):
+        return False    # "turn the water back/RB on": no water back (a stove's water jacket)
     if span[0].i > 0 and span.doc[span[0].i - 1].text == "-" and not span.doc[span[0].i - 1].whitespace_:
         return False    # "a lemon-garlic sauce" is a sauce, no garlic sauce
     if span.end < len(span.doc) and span.doc[span.end].text == "-" and not span[-1].whitespace_:

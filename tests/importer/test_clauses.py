@@ -270,3 +270,9 @@ def test_a_first_command_the_model_hung_below_the_command_behind_then_is_read(pa
     """"Tug/NNP the blade/nsubj<lower gently, then lower the arm": both commands."""
     assert [_core(i) for i in parse("Tug the strap gently, then lower the lid onto the towel.")] == [
         ("tug", ("strap",), frozenset()), ("lower", ("lid",), frozenset({("onto", ("towel",))}))]
+
+
+def test_a_command_the_parser_hung_on_the_landmark_before_and_is_read(parse):
+    """"... with the sponge and hose/VB/conj<sponge the grate down": two commands."""
+    assert [_core(i) for i in parse("Scrub the grease off with the wire brush and hose the grate down.")] == [
+        ("scrub", ("grease",), frozenset({("with", ("brush",))})), ("hose_down", ("grate",), frozenset())]

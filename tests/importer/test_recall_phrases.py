@@ -731,3 +731,15 @@ def test_a_measure_behind_the_object_that_says_how_deep_is_an_amount_not_a_thing
 def test_from_one_position_to_another_is_a_manner_whatever_the_parse(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "water back" is a stove's water jacket to WordNet; here "back" is the particle
+    ("Turn the water back on.", ("turn_on", ("water",), frozenset())),
+    # "a thin coat of oil" is oil ("add a second coat" keeps the coat)
+    ("Wipe a thin coat of oil over the hinge.", ("wipe", ("oil",), frozenset({("over", ("hinge",))}))),
+    ("Add a second coat.", ("add", ("coat",), frozenset())),
+])
+def test_particles_are_no_compound_heads_and_a_coat_of_stuff_is_the_stuff(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
