@@ -171,7 +171,8 @@ class SemanticParser:
         particles = [prt for prt in particles if prt is not place]
         for prt in particles:
             phrasal = f"{lemma}_{prt.lower_}"
-            if self.lex.phrasal(phrasal):
+            # ("push down the button" is pushing down; "push the lever down", as the golds have it, pushing)
+            if self.lex.phrasal(phrasal, separated=prt.i > verb.i + 1):
                 lemma = phrasal
             elif prt.dep_ == "prt":
                 loose = prt.lower_

@@ -76,7 +76,7 @@ class SenseCounts:
         """Annotators wrote the verb and its particle apart ("lift the eggs out" is lifting, not
         WordNet's lift_out, a scooping) at least twice, and twice as often as joined."""
         row = self.phrasal.get(lemma) or {}
-        apart, joined = row.get("apart", 0), row.get("joined", 0)
+        apart, joined = row.get("apart", 0), row.get("joined_apart", 0)
         return apart >= 2 and apart > 2 * joined
 
     def share(self, table: dict, lemma: str, synset: str) -> float:
@@ -144,15 +144,21 @@ def _count_phrasal(counts: SenseCounts, lemma: str, text: str) -> None:
     from app.kb.wordnet import get_wordnet
 
     if "_" in lemma:
+        # (joined with the particle behind the object, "pick the cup up", or next to the verb)
+        verb, _, p = lemma.partition("_")
         row = counts.phrasal.setdefault(lemma, {})
-        row["joined"] = row.get("joined", 0) + 1
+        key = "joined_apart" if p in _PARTICLES and _particle_apart(verb, p, text) else "joined"
+        row[key] = row.get(key, 0) + 1
         return
     wn = get_wordnet()
     for p in _PARTICLES:
-        # (the particle behind the object, where no noun phrase follows it: "lift them out with
-        # a spoon", "push it up and down" -- not "put the cups in the cupboard", a preposition)
-        if wn.lemmas(f"{lemma}_{p}", "v") and re.search(
-                rf"\b{re.escape(lemma)}(?:s|es|d|ed|ing)?\b(?:\W+[a-z]+){{1,3}}?\W+{p}\b"
-                rf"(?=\s*(?:[,.;:)]|$)|\s+(?:with|into|onto|to|from|and|then|so|until|for)\b)", text):
+        if wn.lemmas(f"{lemma}_{p}", "v") and _particle_apart(lemma, p, text):
             row = counts.phrasal.setdefault(f"{lemma}_{p}", {})
             row["apart"] = row.get("apart", 0) + 1
+
+
+def _particle_apart(verb: str, particle: str, text: str) -> bool:
+    """The particle stands behind the verb's object, where no noun phrase follows it: "lift them
+    out with a spoon", "push it up and down" -- not "put the cups in the cupboard", a preposition."""
+    return re.search(rf"\b{re.escape(verb)}(?:s|es|d|ed|ing)?\b(?:\W+[a-z]+){{1,3}}?\W+{particle}\b"
+                     rf"(?=\s*(?:[,.;:)]|$)|\s+(?:with|into|onto|to|from|and|then|so|until|for)\b)", text) is not None

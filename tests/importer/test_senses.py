@@ -348,3 +348,23 @@ def test_by_a_kind_or_a_quality_is_how_things_are_sorted_not_where(parse):
     assert core(ins) == ("sort", ("toy",), frozenset())
     (held,) = parse("Lift the pot by the handles.")
     assert core(held) == ("lift", ("pot",), frozenset({("by", ("handle",))}))
+
+
+def test_a_particle_behind_the_object_is_counted_apart_from_one_beside_the_verb():
+    """The golds write "push the lever down" as pushing and "push down the button" as pushing down:
+    what they do with a particle behind the object decides that position only."""
+    def record(text, lemma):
+        return {"text": text, "instructions": [{"verb": {"lemma": lemma, "synset": None}, "objects": [], "preps": []}]}
+    counts = train([record("Push the lever down.", "push"), record("Push the bolt down and turn it.", "push"),
+                    record("Push down the button.", "push_down")])
+    assert counts.phrasal["push_down"] == {"apart": 2, "joined": 1}
+    assert counts.phrasal_apart("push_down")
+    counts = train([record("Pick the cup up.", "pick_up"), record("Pick the cup up with both hands.", "pick_up")])
+    assert counts.phrasal["pick_up"] == {"joined_apart": 2} and not counts.phrasal_apart("pick_up")
+
+
+def test_the_shipped_counts_keep_a_particle_beside_the_verb_and_drop_one_behind_the_object(parse):
+    from .conftest import core
+    (behind,) = parse("Push the handle down.")
+    (beside,) = parse("Push down the plunger.")
+    assert core(behind)[0] == "push" and core(beside)[0] == "push_down"
