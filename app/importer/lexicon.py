@@ -90,7 +90,7 @@ class Lexicon:
     def __init__(self, wordnet: WordNetCorpusReader) -> None:
         self.wn = wordnet
         # phrasal verb -> annotators keep it apart (set by the importer from its learned counts)
-        self.apart: Callable[[str], bool] | None = None
+        self.apart: Callable[[str, bool], bool] | None = None
         self.has_verb = functools.lru_cache(maxsize=8192)(self._has_verb)
         self.has_noun = functools.lru_cache(maxsize=8192)(self._has_noun)
         self.seeks = functools.lru_cache(maxsize=4096)(self._seeks)
@@ -103,7 +103,7 @@ class Lexicon:
         """A phrasal verb WordNet has in some physical sense ("pick up", "turn on"); "hang out"
         (socialize), "lay down" (establish) and "sweep up" (embroil) are the verb and an adverb
         of direction.  ``separated``: the particle stands behind the object (or may)."""
-        if separated and self.apart is not None and self.apart(lemma):
+        if self.apart is not None and self.apart(lemma, separated):
             return False    # annotated as the plain verb and a direction ("lift the eggs out")
         senses = self.wn.synsets(lemma, "v")
         # (or one whose usual sense is itself an action the robot knows: "shut down the computer")

@@ -588,6 +588,10 @@ class SemanticParser:
             b.preps.append((word, objs))
             b.last_arg = (landmarks[0].i, objs)
         for lm in landmarks:
+            # "onto the buttons of the remote control with/prep<control a cotton swab": a tool hung at
+            # the end of the landmark's "of" chain is the action's (as for an object's)
+            for q in [c for t in S.of_chain(lm) for c in t.children if c.dep_ == "prep" and c.lower_ == "with"]:
+                self.add_prep(b, q, ante)
             stuff = S.content(lm)
             substance = self.lex.is_substance(stuff.lemma_.lower())
             # "with a pinch of soda in a small pan to a boil": a substance has no place of its own

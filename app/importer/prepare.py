@@ -36,12 +36,20 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
     keep = {span[-1].idx: (span[0].dep_, span[0].head.idx) for span in spans if span[-1].pos_ in ("AUX", "VERB")
             and span[0].head.i not in range(span.start, span.end)}
     misread = {span[0].idx for span in spans if span[-1].pos_ == "VERB"}
+    merged = {span[0].idx for span in spans}
     with doc.retokenize() as retok:
         for span in spans:
             # (a plural stays one: "the ice cubes" are "them")
             tag = "NNS" if span[-1].tag_ in ("NNS", "NNPS", "VBZ") else "NN"
             retok.merge(span, attrs={"LEMMA": _compound_lemma(lex, span), "POS": "NOUN", "TAG": tag})
     for t in doc:
+        before = doc[t.i - 1] if t.i > 0 else None
+        if t.idx in merged and t.dep_ in ("ccomp", "xcomp", "advcl", "dep") and t.head.pos_ == "VERB" and before is not None \
+                and before.dep_ == "dobj" and before.head.i == t.head.i and before.tag_ == "JJ":
+            # "Dab a little/JJ/dobj rubbing alcohol/advcl onto ...": the compound is the object, "a little" its amount
+            t.dep_, before.dep_, before.head = "dobj", "amod", t
+            for c in [c for c in before.children if c.dep_ == "det"]:
+                c.head = t
         if t.idx in misread and t.dep_ in ("ccomp", "xcomp", "advcl", "dep") and t.head.pos_ == "VERB" \
                 and t.head.i < t.i and not any(c.dep_ == "dobj" for c in t.head.children):
             t.dep_ = "dobj"     # "Peel the garlic cloves/VBZ/ccomp": the compound is the verb's object

@@ -72,11 +72,15 @@ class SenseCounts:
         row = table.setdefault(lemma, {})
         row[synset] = row.get(synset, 0) + n
 
-    def phrasal_apart(self, lemma: str) -> bool:
+    def phrasal_apart(self, lemma: str, separated: bool = True) -> bool:
         """Annotators wrote the verb and its particle apart ("lift the eggs out" is lifting, not
-        WordNet's lift_out, a scooping) at least twice, and twice as often as joined."""
+        WordNet's lift_out, a scooping) at least twice, and twice as often as joined -- joined with
+        the particle behind the object, for one there (``separated``); joined anywhere, for one
+        beside the verb ("push down the button" is pushing down; "lift out the guard" still lifting)."""
         row = self.phrasal.get(lemma) or {}
         apart, joined = row.get("apart", 0), row.get("joined_apart", 0)
+        if not separated:
+            joined += row.get("joined", 0)
         return apart >= 2 and apart > 2 * joined
 
     def share(self, table: dict, lemma: str, synset: str) -> float:

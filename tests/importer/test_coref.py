@@ -267,3 +267,9 @@ def test_them_after_a_list_named_in_a_leading_clause_is_every_thing_of_the_list(
     assert sorted(o.noun.lemma for o in filled.objects) == ["gap", "hole"]
     assert sorted(o.noun.lemma for o in sanded.objects) == ["gap", "hole"]
     assert all(o.coref for o in filled.objects)
+
+
+def test_a_substitute_tool_is_the_tool_named_before_not_another_of_the_thing_worked_on(parse):
+    """"wipe it with the damp cloth, then buff the mirror with a dry one": a dry cloth, not a mirror."""
+    wiped, buffed = parse("Wipe the streaks away with the damp cloth, then buff the mirror with a dry one.")
+    assert [(p.word, [o.noun.lemma for o in p.objects]) for p in buffed.preps] == [("with", ["cloth"])]

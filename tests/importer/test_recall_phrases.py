@@ -743,3 +743,9 @@ def test_from_one_position_to_another_is_a_manner_whatever_the_parse(parse, text
 def test_particles_are_no_compound_heads_and_a_coat_of_stuff_is_the_stuff(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_little_of_a_compound_stuff_and_a_tool_at_the_end_of_the_landmark_s_of_chain(parse):
+    """"Dab a little/JJ/dobj rubbing alcohol/advcl onto the keys of the keyboard with/prep<keyboard a swab"."""
+    (ins,) = parse("Dab a little rubbing alcohol onto the keys of the keyboard with a cotton swab.")
+    assert _core(ins) == ("dab", ("rubbing_alcohol",), frozenset({("onto", ("key",)), ("with", ("swab",))}))
