@@ -278,8 +278,10 @@ def _statement(sent: Span, lex) -> bool:
                 and any(c.dep_ == "nsubj" and c.i < t.i or c.dep_ == "compound" and c.i == t.i - 1 == sent.start
                         for c in t.children)
         # "Place mats go/VBP under the plates": a verb agreeing with a plural subject before it
+        # ("Flat screens/NNS/compound scratch/VBP easily": a plural subject the parser made a compound)
         return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
-            c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN") and c.i < t.i for c in t.children)
+            c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN") and c.i < t.i
+            or c.dep_ == "compound" and c.tag_ == "NNS" and c.i == t.i - 1 for c in t.children)
     # (a modal of the main verb: "... but never soak it, because the wood can crack" commands)
     return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) for t in sent)
 

@@ -146,6 +146,9 @@ class VerbFinder:
         if (tok.lemma_.lower() == "be" and not allow_be) or any(c.dep_ in _SUBJECTS and not S.comma_before(c, tok)
                                                                   for c in tok.children):
             return False
+        if tok.tag_ == "VBP" and any(c.dep_ == "compound" and c.tag_ == "NNS" and c.i == tok.i - 1
+                                     and c.doc[c.left_edge.i].pos_ in ("ADJ", "DET", "NUM", "NOUN") for c in tok.children):
+            return False    # "Flat screens/NNS/compound scratch/VBP easily": a plural subject the parser made a compound
         modals = _MODALS - {"to"} if tok.dep_ == "xcomp" else _MODALS    # "try to use ..." was chosen above
         if any(c.dep_ in ("aux", "auxpass") and c.lower_ in modals for c in tok.children):
             return False

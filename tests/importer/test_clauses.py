@@ -276,3 +276,9 @@ def test_a_command_the_parser_hung_on_the_landmark_before_and_is_read(parse):
     """"... with the sponge and hose/VB/conj<sponge the grate down": two commands."""
     assert [_core(i) for i in parse("Scrub the grease off with the wire brush and hose the grate down.")] == [
         ("scrub", ("grease",), frozenset({("with", ("brush",))})), ("hose_down", ("grate",), frozenset())]
+
+
+def test_a_plural_subject_the_parser_made_a_compound_makes_a_statement(parse):
+    """"Flat screens/NNS/compound scratch/VBP easily": advice about screens, no command to scratch."""
+    assert parse("Flat screens scratch easily, and rough cloths can leave marks.") == ()
+    assert parse("Glossy tiles stain easily, and harsh cleaners can dull their finish.") == ()
