@@ -91,6 +91,7 @@ class Lexicon:
         self.wn = wordnet
         # phrasal verb -> annotators keep it apart (set by the importer from its learned counts)
         self.apart: Callable[[str, bool], bool] | None = None
+        self.joined: Callable[[str], int] = lambda lemma: 0     # learned joined annotations of a phrasal verb
         self.has_verb = functools.lru_cache(maxsize=8192)(self._has_verb)
         self.has_noun = functools.lru_cache(maxsize=8192)(self._has_noun)
         self.seeks = functools.lru_cache(maxsize=4096)(self._seeks)

@@ -158,6 +158,13 @@ class SemanticParser:
         particles += [g for c in verb.children if c.dep_ == "advmod" and c.lower_ not in S.PARTICLE_ADVERBS
                       for g in c.children if g.dep_ == "advmod" and g.i == c.i - 1 and g.lower_ in S.PARTICLE_ADVERBS
                       and S.after_verb_or_object(verb, g) and self.lex.phrasal(f"{lemma}_{g.lower_}")]
+        # "put the lid back/advmod<on on": a particle hung on the particle behind it; of the two phrasal
+        # verbs the one annotators wrote more often ("put back", but "switch ... on", "plug ... in")
+        for c in [c for c in particles if c.lower_ in S.PARTICLE_ADVERBS]:
+            g = next((g for g in c.children if g.dep_ == "advmod" and g.i == c.i - 1 and g.lower_ in S.PARTICLE_ADVERBS), None)
+            if g is not None and self.lex.phrasal(f"{lemma}_{g.lower_}") \
+                    and self.lex.joined(f"{lemma}_{g.lower_}") > self.lex.joined(f"{lemma}_{c.lower_}"):
+                particles = [g if p is c else p for p in particles]
         # "pull the leaves off/prt a head/dobj of lettuce": a particle between two objects is the
         # preposition of the second, which is a landmark
         objects_here = [c for c in verb.children if c.dep_ == "dobj"]

@@ -83,6 +83,11 @@ class SenseCounts:
             joined += row.get("joined", 0)
         return apart >= 2 and apart > 2 * joined
 
+    def phrasal_joined(self, lemma: str) -> int:
+        """How often annotators wrote the phrasal verb joined, wherever its particle stood."""
+        row = self.phrasal.get(lemma) or {}
+        return row.get("joined", 0) + row.get("joined_apart", 0)
+
     def share(self, table: dict, lemma: str, synset: str) -> float:
         """The synset's share of the lemma's annotations (0 for a lemma never annotated)."""
         row = table.get(lemma) or {}

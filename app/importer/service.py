@@ -53,6 +53,7 @@ class Importer:
         self.senses = SenseDisambiguator(wordnet, mapping, self.ontology, stats, counts)
         # (the parser asks the counts in use, so cross-validation folds keep them apart too)
         self.parser.lex.apart = lambda lemma, separated=True: self.senses.counts.phrasal_apart(lemma, separated)
+        self.parser.lex.joined = lambda lemma: self.senses.counts.phrasal_joined(lemma)
 
     def instructions(self, text: str, ante: Obj | None = None) -> tuple[tuple[Instr, ...], Obj | None]:
         """The commands of one step's text with senses and (refined) action concepts, and what a

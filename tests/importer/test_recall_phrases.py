@@ -749,3 +749,13 @@ def test_a_little_of_a_compound_stuff_and_a_tool_at_the_end_of_the_landmark_s_of
     """"Dab a little/JJ/dobj rubbing alcohol/advcl onto the keys of the keyboard with/prep<keyboard a swab"."""
     (ins,) = parse("Dab a little rubbing alcohol onto the keys of the keyboard with a cotton swab.")
     assert _core(ins) == ("dab", ("rubbing_alcohol",), frozenset({("onto", ("key",)), ("with", ("swab",))}))
+
+
+@pytest.mark.parametrize("text, lemma", [
+    ("Put the lid back on.", "put_back"),          # "back" hung on "on": putting it back, no putting on (of clothes)
+    ("Switch the kettle back on.", "switch_on"),
+    ("Plug the toaster back in.", "plug_in"),
+])
+def test_of_two_particles_the_phrasal_verb_the_annotators_write_wins(parse, text, lemma):
+    (ins,) = parse(text)
+    assert ins.verb.lemma == lemma
