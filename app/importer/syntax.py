@@ -22,7 +22,7 @@ NEXT_HEADS = {"next", "close", "near", "adjacent", "away"}     # "next to", "awa
 GOAL_PREPS = {"in", "into", "on", "onto", "to"}
 POSITIONS = {"top", "bottom", "side", "front", "back", "left", "right", "upper", "lower", "inner", "outer"}
 LOCATIVE_PREPS = {"in", "inside", "on", "under", "beneath", "near", "behind", "at", "by", "next_to", "inside_of",
-                  "above", "below", "beside", "underneath"}
+                  "above", "below", "beside", "underneath", "around"}
 STATIC_PREPS = {"under", "beneath", "below", "underneath", "behind", "inside", "beside", "near", "next", "above"}
 SPATIAL_PREPS = GOAL_PREPS | LOCATIVE_PREPS | NEXT_HEADS | {"into", "onto", "over", "above", "below", "beside", "from",
                                                           "off", "out", "outside", "underneath", "between", "across"}

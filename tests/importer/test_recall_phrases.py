@@ -759,3 +759,9 @@ def test_a_little_of_a_compound_stuff_and_a_tool_at_the_end_of_the_landmark_s_of
 def test_of_two_particles_the_phrasal_verb_the_annotators_write_wins(parse, text, lemma):
     (ins,) = parse(text)
     assert ins.verb.lemma == lemma
+
+
+def test_around_behind_a_goal_s_landmark_says_which_landmark(parse):
+    """"into the loop around your neck": the loop that is around the neck, no second place."""
+    (ins,) = parse("Push the wide end up into the loop around your wrist from underneath.")
+    assert _core(ins) == ("push", ("end",), frozenset({("into", ("loop",))}))
