@@ -47,7 +47,7 @@ _COVERING = {"over", "onto", "on"}              # "spread the butter over the co
 _ABSTRACT = frozenset({"noun.act", "noun.cognition", "noun.communication", "noun.feeling", "noun.motive",
                        "noun.time", "noun.event", "noun.attribute", "noun.state", "noun.relation", "noun.process"})
 _STUFF = ("FluidTangibleThing", "Granular")
-_FILLING = frozenset({"fill", "refill", "fill_up"})      # what takes the shape of its container
+FILLING = frozenset({"fill", "refill", "fill_up"})      # what takes the shape of its container
 _POURING = frozenset({"pour", "ladle", "spoon", "scoop", "scrape", "tip", "drizzle"})
 _SOME = frozenset({"little", "bit", "dab", "dollop", "blob"})
 _SPREADING = frozenset({"spread", "pour", "drizzle", "brush", "spoon", "smear", "rub", "sprinkle", "scatter"})
@@ -207,7 +207,7 @@ class Resolver:
             numbers = self._numbers(x.verb.doc)
             said = self._pronoun_number(x)
             for word, objs in reversed(x.preps):
-                filling = word == "with" and x.lemma in _FILLING     # "fill the pot with water": the water is in it
+                filling = word == "with" and x.lemma in FILLING     # "fill the pot with water": the water is in it
                 found += [Candidate((o,), self._plural(o, numbers, said), "landmark", age, filling) for o in reversed(objs)]
             into = any(w in _CONTAINING for w, objs in x.preps if objs)
             # (what is spread, poured or sprinkled over a thing is on it now, stuff or not: butter)

@@ -31,6 +31,7 @@ from spacy.tokens import Span, Token
 from app.importer import complements as C
 from app.importer import quantity as Q
 from app.importer import syntax as S
+from app.importer.coref import FILLING
 from app.importer.lexicon import Lexicon
 from app.importer.objects import ObjectBuilder
 from app.importer.types import Instr, Obj, Prep, Quant, Word
@@ -609,7 +610,10 @@ class SemanticParser:
             # ("pack them into a jar with 2 garlic cloves and some dill": food packed in with them is
             # the action's partner, no feature of the jar)
             for q in [*stuff.children, *(lm.children if stuff.i != lm.i else ())]:
-                if q.dep_ == "prep" and q.lower_ != "of" and (substance or S.names_no_thing(q, self.lex)
+                # (but "serve it with the juices from the pan": where the stuff comes from says which;
+                # "fill the pot with water from the tap" fills it from there)
+                if q.dep_ == "prep" and q.lower_ != "of" and (q.lower_ != "from" or b.lemma in FILLING) \
+                        and (substance or S.names_no_thing(q, self.lex)
                                                               or inner and q.lower_ in ("on", "in", "at")
                                                               or word in ("into", "in") and q.lower_ == "with"
                                                               and self._partner_stuff(q)

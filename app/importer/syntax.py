@@ -342,7 +342,9 @@ def modifies_landmark(goal: Token, p: Token) -> bool:
     end = max(t.i for t in goal.subtree)
     # ("off the shelf under the mirror", "over the floor under the fan": a static place behind a
     # source or a path describes its landmark too)
+    # ("serve it with the juices from the pan": which juices)
     return p.i == end + 1 and (goal.lower_ in GOAL_PREPS and p.lower_ in LOCATIVE_PREPS
+                               or goal.lower_ == "with" and p.lower_ == "from"
                                or goal.lower_ in ("off", "from", "over", "across") and p.lower_ in STATIC_PREPS)
 
 
@@ -388,8 +390,9 @@ def consequence_command(verb: Token) -> bool:
 def run_on_command(verb: Token) -> bool:
     """ "add 400ml of milk (up to the line) shake the bottle": a base-form verb behind a comma, a
     conjunction or a removed parenthetical that the parser made the complement of the command
-    before it, with no "to" or subject of its own, is a command of its own."""
-    return (verb.dep_ in ("xcomp", "ccomp") and verb.tag_ in ("VB", "VBP") and verb.i > verb.head.i and new_clause(verb)
+    before it, with no "to" or subject of its own, is a command of its own (so is one it made an
+    adverbial clause: "empty all the pockets, close/advcl the zippers and fasten the buttons")."""
+    return (verb.dep_ in ("xcomp", "ccomp", "advcl") and verb.tag_ in ("VB", "VBP") and verb.i > verb.head.i and new_clause(verb)
             and not any(c.dep_ in ("aux", "mark", "nsubj", "nsubjpass") for c in verb.children))
 
 

@@ -282,3 +282,9 @@ def test_a_plural_subject_the_parser_made_a_compound_makes_a_statement(parse):
     """"Flat screens/NNS/compound scratch/VBP easily": advice about screens, no command to scratch."""
     assert parse("Flat screens scratch easily, and rough cloths can leave marks.") == ()
     assert parse("Glossy tiles stain easily, and harsh cleaners can dull their finish.") == ()
+
+
+def test_a_command_the_parser_made_an_adverbial_clause_behind_a_comma_is_read(parse):
+    """"Empty/JJ all the pockets, close/advcl the zippers and fasten the buttons": three commands."""
+    assert [_core(i)[0] for i in parse("Empty all the bins, close the lids and fasten the clips.")] == [
+        "empty", "close", "fasten"]

@@ -765,3 +765,9 @@ def test_around_behind_a_goal_s_landmark_says_which_landmark(parse):
     """"into the loop around your neck": the loop that is around the neck, no second place."""
     (ins,) = parse("Push the wide end up into the loop around your wrist from underneath.")
     assert _core(ins) == ("push", ("end",), frozenset({("into", ("loop",))}))
+
+
+def test_from_right_behind_a_with_landmark_says_which_one(parse):
+    """"serve it with the juices from the pan": the pan's juices, no place the serving comes from."""
+    _, served = parse("Slice the roast and serve it with the gravy from the tray.")
+    assert _core(served) == ("serve", ("roast",), frozenset({("with", ("gravy",))}))
