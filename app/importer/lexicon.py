@@ -438,6 +438,9 @@ class Lexicon:
             return True     # "at room temperature", "at full power": a condition, no place
         if prep in ("out_of", "in", "by") and names[0] == "noun.attribute" and not set(names[:3]) & PHYSICAL:
             return True     # "move the chairs out of the way", "in the same way": a manner
+        if prep == "with" and names[0] in ("noun.act", "noun.event") and not set(names[:3]) & PHYSICAL \
+                and not any(c.dep_ == "prep" and c.lower_ == "of" for c in landmark.children):
+            return True     # "pull it out with a gentle twist", "with a quick flick": a manner (not "a splash of milk")
         if prep == "by" and names[0] in ("noun.cognition", "noun.attribute"):
             return True     # "sort the toys by type", "by size", "by colour": how, not where
         if prep == "by" and self.by_body(landmark.lower_) and not any(c.dep_ in ("det", "poss", "amod") for c in landmark.children):

@@ -312,6 +312,7 @@ class SemanticParser:
                       for p in d.head.children if p.dep_ == "prep"]
         if forced_object is not None:
             dobjs = sorted(dobjs + [forced_object], key=lambda t: t.i)
+        dobjs = [d for d in dobjs if not S.landmark_list_tail(d, verb)]    # ("off the table, the chairs/dobj and ...")
         # "wipe the baseboards a short stretch/dobj at a time": how much at once, no thing acted on
         dobjs = [d for d in dobjs if not (len(dobjs) > 1 and d.i != dobjs[0].i and _at_a_time(d))]
         # "fold the top/dobj flap/dobj down": a word of position side by side with an object modifies it
@@ -444,6 +445,12 @@ class SemanticParser:
         for c in verb.children:
             if c.dep_ == "npadvmod" and b.time is None:
                 b.time = Q.duration(c)
+            tails = [c] + [a for a in c.children if a.dep_ == "appos"] if c.dep_ == "dobj" else []
+            for tail in [t for t in tails if S.landmark_list_tail(t, verb) and b.last_arg is not None]:
+                for tok in S.coordinated(tail, b.skip):     # "off the roof, the hood and the trunk"
+                    obj, _ = self.objects.build(tok, ante)
+                    if obj is not None:
+                        b.last_arg[1].append(obj)
             if c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") and b.last_arg is not None and c.i > b.object_end:
                 for tok in S.coordinated(c, b.skip):
                     obj, _ = self.objects.build(tok, ante)

@@ -213,6 +213,21 @@ def coordination_head(tok: Token) -> Token:
     return tok
 
 
+def landmark_list_tail(noun: Token, verb: Token) -> bool:
+    """"brush the snow off the roof, the hood/appos<snow and the trunk", "wipe the crumbs off the
+    table, the chairs/dobj and the bench": the rest of a landmark list behind a comma, which the
+    parser hung on the verb or on its object.  A list closed by its own conjunct, right behind the
+    landmark of one of the verb's phrases."""
+    if noun.dep_ not in ("dobj", "appos") or noun.pos_ not in ("NOUN", "PROPN") or noun.left_edge.i < 2:
+        return False
+    doc = noun.doc
+    if doc[noun.left_edge.i - 1].text != "," or not any(c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") for c in noun.children):
+        return False
+    before = doc[noun.left_edge.i - 2]
+    return any(p.dep_ == "prep" and p.i < noun.i and any(o.dep_ == "pobj" and o.right_edge.i == before.i for o in p.children)
+               for p in verb.children)
+
+
 def coordinated(tok: Token, stop: frozenset[int] | set[int] = frozenset()) -> list[Token]:
     """A noun and the nouns coordinated with it ("the tea, the milk and the sugar"), but none from
     ``stop`` on (the second object of a gapped clause)."""
@@ -227,7 +242,8 @@ def coordinated(tok: Token, stop: frozenset[int] | set[int] = frozenset()) -> li
                                      or plural_conjunct(t, c)):
                 stack.append(c)
             elif c.dep_ == "appos" and c.pos_ == "NOUN" and c.i > t.i and c.doc[c.left_edge.i - 1].text == "," \
-                    and (_amount_item(c) or any(g.dep_ == "conj" and g.pos_ == "NOUN" for g in c.children)):
+                    and (_amount_item(c) or any(g.dep_ == "conj" and g.pos_ == "NOUN" for g in c.children)) \
+                    and not landmark_list_tail(c, t.head):
                 # ("the seat, the lid/appos and the base/conj": a list, not an apposition)
                 stack.append(c)     # "2 cups of water, 1/4 cup/appos of vinegar and ...": a list of amounts
             elif c.dep_ in ("nmod", "compound") and c.i < t.i and any(g.dep_ == "cc" for g in c.children) \

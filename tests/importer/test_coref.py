@@ -273,3 +273,8 @@ def test_a_substitute_tool_is_the_tool_named_before_not_another_of_the_thing_wor
     """"wipe it with the damp cloth, then buff the mirror with a dry one": a dry cloth, not a mirror."""
     wiped, buffed = parse("Wipe the streaks away with the damp cloth, then buff the mirror with a dry one.")
     assert [(p.word, [o.noun.lemma for o in p.objects]) for p in buffed.preps] == [("with", ["cloth"])]
+
+
+def test_what_is_shaken_after_a_cap_is_screwed_on_is_the_bottle(parse):
+    *_, shaken = parse("Fill the jar with warm water, screw the lid on and shake it hard.")
+    assert [o.noun.lemma for o in shaken.objects] == ["jar"]

@@ -771,3 +771,20 @@ def test_from_right_behind_a_with_landmark_says_which_one(parse):
     """"serve it with the juices from the pan": the pan's juices, no place the serving comes from."""
     _, served = parse("Slice the roast and serve it with the gravy from the tray.")
     assert _core(served) == ("serve", ("roast",), frozenset({("with", ("gravy",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the rest of the list the parser made a second object, or an apposition of the first
+    ("Wipe the crumbs off the table, the chairs and the bench.",
+     ("wipe", ("crumb",), frozenset({("off", ("table", "chair", "bench"))}))),
+    ("While the car warms up, brush the snow off the roof, the hood and the trunk.",
+     ("brush", ("snow",), frozenset({("off", ("roof", "hood", "trunk"))}))),
+    # a list of objects stays the objects
+    ("Put the cups, the plates and the bowls in the sink.",
+     ("put", ("cup", "plate", "bowl"), frozenset({("in", ("sink",))}))),
+    # how it is done is no tool: "with a gentle twist"
+    ("Pull the weed out slowly with a gentle twist.", ("pull_out", ("weed",), frozenset())),
+])
+def test_landmark_lists_behind_a_comma_and_manners_behind_with(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
