@@ -314,7 +314,9 @@ class SemanticParser:
             dobjs = sorted(dobjs + [forced_object], key=lambda t: t.i)
         dobjs = [d for d in dobjs if not S.landmark_list_tail(d, verb)]    # ("off the table, the chairs/dobj and ...")
         # "wipe the baseboards a short stretch/dobj at a time": how much at once, no thing acted on
-        dobjs = [d for d in dobjs if not (len(dobjs) > 1 and d.i != dobjs[0].i and _at_a_time(d))]
+        # ("mix in the flour a cup/dobj at a time": the flour, behind the particle the parser took
+        # for a preposition, is the thing)
+        dobjs = [d for d in dobjs if not (_at_a_time(d) and (len(dobjs) > 1 and d.i != dobjs[0].i or Q.unit_of(d) is not None))]
         # "fold the top/dobj flap/dobj down": a word of position side by side with an object modifies it
         dobjs = [d for d in dobjs if not (d.lower_ in S.POSITIONS and any(e.i == d.i + 1 for e in dobjs))]
         if dobjs:   # "wipe the counter and the wall/conj<wipe behind the stove": a later item of the object list

@@ -515,7 +515,7 @@ def outside(tokens: list[Token], stop: set[int]) -> list[Token]:
 
 
 # where the thing's part points in an absolute "with" ("with the sauce on the side" stays a partner)
-_POSE_PREPS = frozenset({"along", "at", "facing", "toward", "towards", "against"})
+_POSE_PREPS = frozenset({"along", "at", "facing", "toward", "towards", "against", "between"})
 _PART_PREPS = frozenset({"under", "above", "below", "beneath"})   # "with the nodes under the water"
 
 
@@ -543,10 +543,22 @@ def absolute_with(p: Token) -> bool:
     if pobj is not None and p.i > 0 and doc[p.i - 1].text == "," and any(
             c.dep_ == "prep" and c.lower_ in ("on", "in", "inside") and c.i > pobj.i for c in pobj.children):
         return True     # "serve the water over ice, with a slice of lemon on the rim": how it looks
+    if pobj is not None and any(_posed(a) for n in [pobj, *of_chain(pobj)] for a in n.children if a.dep_ == "acl"):
+        # "with the bevelled edge of its blade facing up", "with a little coriander scattered on top"
+        return True
     if pobj is None or pobj.i + 1 >= len(doc) or doc[pobj.i + 1].lower_ not in ABSOLUTE_STATES:
         return False
     after = doc[pobj.i + 2] if pobj.i + 2 < len(doc) else None     # "with the sauce on the side" is a place
     return after is None or not after.is_alpha or after.pos_ in ("CCONJ", "SCONJ", "ADP", "ADV", "PART")
+
+
+def _posed(participle: Token) -> bool:
+    """A participle that says how a thing lies: "facing up", "turned down", "scattered on top"."""
+    if participle.tag_ not in ("VBG", "VBN"):
+        return False
+    return participle.lower_ == "facing" or any(
+        g.dep_ in ("prt", "advmod") and g.lower_ in ("up", "down") or g.dep_ == "prep" and g.lower_ == "on"
+        and any(x.dep_ == "pobj" and x.lower_ == "top" for x in g.children) for g in participle.children)
 
 
 def noun_taken_for_verb(tok: Token, lex) -> bool:

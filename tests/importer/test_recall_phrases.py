@@ -788,3 +788,19 @@ def test_from_right_behind_a_with_landmark_says_which_one(parse):
 def test_landmark_lists_behind_a_comma_and_manners_behind_with(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # how the thing lies or how it looks: no tool, no partner
+    ("Arrange the slices in a greased tin, with a little space between them.",
+     ("arrange", ("slice",), frozenset({("in", ("tin",))}))),
+    ("Hold the board in the vise with the rough edge of the plank facing up.",
+     ("hold", ("board",), frozenset({("in", ("vise",))}))),
+    ("Serve the soup in bowls, with a little chopped parsley scattered on top.",
+     ("serve", ("soup",), frozenset({("in", ("bowl",))}))),
+    # "a cup at a time" is how much at once; the flour behind the particle is the thing
+    ("Mix in the flour a cup at a time.", ("mix_in", ("flour",), frozenset())),
+])
+def test_absolute_with_phrases_and_amounts_at_a_time(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
