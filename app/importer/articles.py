@@ -110,6 +110,8 @@ def _slot(tokens, k: int, words, lex: Lexicon) -> bool:
         if k + 1 < len(tokens) and tokens[k + 1].lower_ == "of":
             return True
         after = tokens[k + 1] if k + 1 < len(tokens) else None
+        if after is not None and after.lower_ == "for" and lex.is_base_verb(tokens[k].lower_):
+            return False    # "leave them out to air for an hour": an infinitive, how long it goes on
         return lex.mostly_noun(tokens[k].lower_) and (after is None or not after.is_alpha or after.lower_ in words["preposition"]
                                                       or after.lower_ in words["connector"])
     if prev == "of" and k >= 3:     # the landmark of a complex preposition: "to the left of plate"

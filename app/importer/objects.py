@@ -152,7 +152,10 @@ class ObjectBuilder:
         """The physical things named among ``tokens`` (subjects, objects, landmarks), last first."""
         for t in reversed(list(tokens)):
             # (every noun of a list: "cracks or holes/conj")
-            if t.pos_ in ("NOUN", "PROPN", "ADJ") and S.coordination_head(t).dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "attr"):
+            head = S.coordination_head(t)
+            if head.dep_ == "pobj" and self.lex.circumstantial(head.head.lower_, head):
+                continue    # "lay them in a single layer and put it in the freezer": a manner names no thing
+            if t.pos_ in ("NOUN", "PROPN", "ADJ") and head.dep_ in ("nsubj", "nsubjpass", "dobj", "pobj", "attr"):
                 obj, _ = self.build(t, None)
                 if obj is not None and (self.lex.physical(obj.noun.lemma) or not self.lex.has_noun(obj.noun.lemma)):
                     yield t, obj

@@ -553,6 +553,8 @@ class SemanticParser:
             return      # "with the skin side down", "with the lid on"; "from top to bottom": a manner
         word, landmarks, kind = S.prep_parts(p, self.lex)
         landmarks = [lm for lm in S.outside(landmarks, b.skip) if not S.bare_adverb(p, lm, self.lex)]
+        if word == "to" and landmarks and all(S.infinitive_taken_for_landmark(lm, self.lex) for lm in landmarks):
+            return      # "leave them on the counter to air/pobj for an hour": how long they air
         for lm in [lm for lm in landmarks if S.reciprocal(lm)]:
             # "lay the slices next to each other on the plate": no landmark, the plate is the action's
             landmarks.remove(lm)

@@ -552,6 +552,17 @@ def absolute_with(p: Token) -> bool:
     return after is None or not after.is_alpha or after.pos_ in ("CCONJ", "SCONJ", "ADP", "ADV", "PART")
 
 
+def infinitive_taken_for_landmark(lm: Token, lex) -> bool:
+    """"to air/pobj for an hour", "to soak/pobj for 10 minutes": a bare verb behind "to" that a
+    duration follows is an infinitive, not a place."""
+    doc = lm.doc
+    # (not a setting: "set it to LOW for 2 hours")
+    if lm.i + 1 >= len(doc) or doc[lm.i + 1].lower_ != "for" or not lex.is_base_verb(lm.lower_) or lex.has_adjective(lm.lower_) \
+            or any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in lm.children):
+        return False
+    return any(c.dep_ == "pobj" and Q.duration(c) is not None for c in doc[lm.i + 1].children)
+
+
 def _posed(participle: Token) -> bool:
     """A participle that says how a thing lies: "facing up", "turned down", "scattered on top"."""
     if participle.tag_ not in ("VBG", "VBN"):

@@ -804,3 +804,19 @@ def test_landmark_lists_behind_a_comma_and_manners_behind_with(parse, text, expe
 def test_absolute_with_phrases_and_amounts_at_a_time(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "to air for an hour": an infinitive, not a place (but "set it to LOW for 2 hours" is a setting)
+    ("Leave the jars on the counter to air for an hour.", ("leave", ("jar",), frozenset({("on", ("counter",))}))),
+    ("Set the cooker to LOW for 2 hours.", ("set", ("cooker",), frozenset({("to", ("low",))}))),
+])
+def test_an_infinitive_with_a_duration_behind_to_is_no_landmark(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+def test_a_manner_phrase_names_no_referent(parse):
+    """"lay the beans on the tray in a single layer and put it in the freezer": the tray."""
+    _, put = parse("Lay the beans on the baking tray in a single layer and put it in the freezer.")
+    assert [o.noun.lemma for o in put.objects] == ["baking_tray"]

@@ -688,7 +688,7 @@ refinements:
   - {from: [CookingFood], to: BoilingFood, goal_is_a: [Water]}
   # (poured on, onto or over something; what is poured into something stays PouringSomethingInto,
   # be it a pan, a sink or a cup of coffee)
-  - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_prepositions: ["on", "onto", "over", "upon", "on_top_of", "across"]}
+  - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_prepositions: ["on", "onto", "over", "upon", "on_top_of", "across", "around"]}
   # covering something in a substance ("cover the sponge in soap") is applying the substance
   - {from: [CoveringSomething], exact: true, to: ApplyingStuffToSurface, goal_is_a: [CleaningSubstance, ToiletrySubstance, Polish-Substance, Paint, Food, FoodIngredientOnly]}
   # (covering a pot or a grill closes it -- with its lid, if anything; with foil or a towel it is covered)
