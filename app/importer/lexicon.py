@@ -100,11 +100,12 @@ class Lexicon:
         self.is_base_verb = functools.lru_cache(maxsize=8192)(self._is_base_verb)
         self.physical_compound = functools.lru_cache(maxsize=8192)(self._physical_compound)
 
-    def phrasal(self, lemma: str, separated: bool = True) -> bool:
+    def phrasal(self, lemma: str, separated: bool = True, learned: bool = True) -> bool:
         """A phrasal verb WordNet has in some physical sense ("pick up", "turn on"); "hang out"
         (socialize), "lay down" (establish) and "sweep up" (embroil) are the verb and an adverb
-        of direction.  ``separated``: the particle stands behind the object (or may)."""
-        if self.apart is not None and self.apart(lemma, separated):
+        of direction.  ``separated``: the particle stands behind the object (or may); ``learned``:
+        what annotators did with it counts."""
+        if learned and self.apart is not None and self.apart(lemma, separated):
             return False    # annotated as the plain verb and a direction ("lift the eggs out")
         senses = self.wn.synsets(lemma, "v")
         # (or one whose usual sense is itself an action the robot knows: "shut down the computer")

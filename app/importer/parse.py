@@ -362,8 +362,10 @@ class SemanticParser:
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff):
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a
                     # food is no place); "dry off the glasses" (behind a verb that is no motion)
-                    if self.lex.phrasal(phrasal):
+                    if self.lex.phrasal(phrasal, separated=p.i > verb.i + 1):
                         lemma = phrasal
+                    elif self.lex.phrasal(phrasal, learned=False):
+                        break   # "don't press on the screen": annotated as pressing on a place
                     else:
                         loose = p.lower_
                     dobjs = pobjs

@@ -74,13 +74,15 @@ class SenseCounts:
 
     def phrasal_apart(self, lemma: str, separated: bool = True) -> bool:
         """Annotators wrote the verb and its particle apart ("lift the eggs out" is lifting, not
-        WordNet's lift_out, a scooping) at least twice, and twice as often as joined -- joined with
-        the particle behind the object, for one there (``separated``); joined anywhere, for one
-        beside the verb ("push down the button" is pushing down; "lift out the guard" still lifting)."""
+        WordNet's lift_out, a scooping) at least twice, and twice as often as joined with the particle
+        behind the object, for one there (``separated``); for one beside the verb, more often plain
+        than joined with the particle there ("push down the button" is pushing down; "lift out the
+        guard", as annotated, lifting)."""
         row = self.phrasal.get(lemma) or {}
-        apart, joined = row.get("apart", 0), row.get("joined_apart", 0)
         if not separated:
-            joined += row.get("joined", 0)
+            beside, joined = row.get("plain_beside", 0), row.get("joined", 0)
+            return beside >= 1 and beside > joined
+        apart, joined = row.get("apart", 0), row.get("joined_apart", 0)
         return apart >= 2 and apart > 2 * joined
 
     def phrasal_joined(self, lemma: str) -> int:
@@ -156,14 +158,23 @@ def _count_phrasal(counts: SenseCounts, lemma: str, text: str) -> None:
         # (joined with the particle behind the object, "pick the cup up", or next to the verb)
         verb, _, p = lemma.partition("_")
         row = counts.phrasal.setdefault(lemma, {})
-        key = "joined_apart" if p in _PARTICLES and _particle_apart(verb, p, text) else "joined"
+        key = "joined_apart" if p in _PARTICLES and _particle_apart(verb, p, text) and not _particle_beside(verb, p, text) else "joined"
         row[key] = row.get(key, 0) + 1
         return
     wn = get_wordnet()
     for p in _PARTICLES:
-        if wn.lemmas(f"{lemma}_{p}", "v") and _particle_apart(lemma, p, text):
-            row = counts.phrasal.setdefault(f"{lemma}_{p}", {})
-            row["apart"] = row.get("apart", 0) + 1
+        if not wn.lemmas(f"{lemma}_{p}", "v"):
+            continue
+        for key, found in (("apart", _particle_apart(lemma, p, text)), ("plain_beside", _particle_beside(lemma, p, text))):
+            if found:
+                row = counts.phrasal.setdefault(f"{lemma}_{p}", {})
+                row[key] = row.get(key, 0) + 1
+
+
+def _particle_beside(verb: str, particle: str, text: str) -> bool:
+    """The particle stands right behind the verb, before its object: "lift out the guard"."""
+    return re.search(rf"\b{re.escape(verb)}(?:s|es|d|ed|ing)?\s+{particle}\s+(?:the|a|an|your|its|their|all|any|some|each|every)\b",
+                     text) is not None
 
 
 def _particle_apart(verb: str, particle: str, text: str) -> bool:

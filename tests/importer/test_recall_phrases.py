@@ -688,7 +688,7 @@ def test_a_second_place_that_is_furniture_or_an_appliance_is_the_action_s_too(pa
 @pytest.mark.parametrize("text, expected", [
     # "to lock it": an infinitive with an object of its own, no "up to" a lock
     ("Push the lever up to lock it.", ("push", ("lever",), frozenset())),
-    ("Pull the lever up to open the valve.", ("pull_up", ("lever",), frozenset())),
+    ("Pull the lever up to open the valve.", ("pull", ("lever",), frozenset())),   # (as the golds write it)
 ])
 def test_an_infinitive_behind_a_particle_is_no_landmark(parse, text, expected):
     (ins,) = parse(text)

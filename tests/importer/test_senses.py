@@ -368,3 +368,13 @@ def test_the_shipped_counts_keep_a_particle_beside_the_verb_and_drop_one_behind_
     (behind,) = parse("Push the handle down.")
     (beside,) = parse("Push down the plunger.")
     assert core(behind)[0] == "push" and core(beside)[0] == "push_down"
+
+
+def test_a_particle_beside_the_verb_that_annotators_keep_apart_stays_a_preposition(parse):
+    """"Don't press on the screen" is pressing on a place ("press on" is WordNet's pushing ahead),
+    "lift out the guard" lifting (the shipped counts saw both written plain, the particle beside the verb)."""
+    from .conftest import core
+    (pressed,) = parse("Don't press on the glass panel.")
+    assert core(pressed) == ("press", (), frozenset({("on", ("panel",))}))
+    (lifted,) = parse("Lift out the wire basket.")
+    assert core(lifted)[:2] == ("lift", ("basket",))
