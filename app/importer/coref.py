@@ -28,7 +28,7 @@ from spacy.tokens import Doc, Token
 
 from app.importer import syntax as S
 from app.importer.lexicon import PHYSICAL, Lexicon
-from app.importer.types import Mention, Obj
+from app.importer.types import Mention, Obj, Word
 from app.kb.mapping import load_mapping
 from app.kb.ontology import load_ontology
 
@@ -100,6 +100,10 @@ def substitute_one(tok: Token) -> bool:
     """"a dry one", "the left one", "another one": "one" standing for a noun of a kind in view."""
     return tok.lower_ == "one" and any(c.dep_ == "det" and c.lower_ in ("a", "an", "the", "another")
                                        for c in tok.children)
+
+
+def _until_clause(verb: Token) -> bool:
+    return verb.dep_ == "advcl" and any(c.dep_ == "mark" and c.lower_ == "until" for c in verb.children)
 
 
 def _introduced(t: Token) -> bool:
@@ -225,10 +229,29 @@ class Resolver:
         return found
 
     def mentions(self, instrs: list[_Instr]) -> tuple[Mention, ...]:
-        """What a step's instructions (in reading order) named, for the pronouns of the next step."""
+        """What a step's instructions (in reading order) named, for the pronouns of the next step,
+        and what their "until" clauses bring about ("stir until a stiff dough forms. Knead it")."""
         clean = lambda o: replace(o, group=(), mentions=())     # noqa: E731
-        return tuple(Mention(tuple(map(clean, c.objs)), c.plural, c.role, c.age, c.content)
-                     for c in self._named_by(instrs))
+        found = [Mention(tuple(map(clean, c.objs)), c.plural, c.role, c.age, c.content) for c in self._named_by(instrs)]
+        seen = {o.noun.lemma for m in found for o in m.objs}
+        for x in instrs:
+            for t, o in self.named(t for t in x.verb.subtree if t.dep_ in ("nsubj", "nsubjpass") and _until_clause(t.head)):
+                if o.noun.lemma not in seen:
+                    seen.add(o.noun.lemma)
+                    found.append(Mention((clean(o),), t.tag_ in PLURAL_TAGS, "subject", 0))
+            for t in self._until_compounds(x.verb):
+                lemma = self.lex.noun_lemma(t.lemma_.lower(), t.lower_)
+                if lemma not in seen and self.lex.physical(lemma):
+                    seen.add(lemma)
+                    found.append(Mention((Obj(Word(lemma, "NOUN")),), None, "subject", 0))
+        return tuple(found)
+
+    def _until_compounds(self, verb: Token) -> list[Token]:
+        """"until a soft dough/compound forms/NNS/pobj<until": the parser made the clause a noun
+        phrase; its first noun is what comes about."""
+        return [c for p in verb.subtree if p.dep_ == "prep" and p.lower_ == "until"
+                for o in p.children if o.dep_ == "pobj" and o.tag_ == "NNS" and self.lex.inflected_verb(o.lower_)
+                for c in o.children if c.dep_ == "compound" and c.i == o.i - 1]
 
     def _abstract(self, lemma: str) -> bool:
         """WordNet's first two senses are acts, thoughts, times or states ("a decision", "a while")."""

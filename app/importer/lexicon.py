@@ -47,7 +47,7 @@ def read_words(path: Path) -> frozenset[str]:
 
 @functools.lru_cache(maxsize=1)
 def phrase_words() -> dict[str, frozenset[str]]:
-    """The word lists of ``data/phrase_words.txt`` by kind (bare_idioms, manner, levels)."""
+    """The word lists of ``data/phrase_words.txt`` by kind (bare_idioms, manner, levels, quantifiers)."""
     found: dict[str, set[str]] = {}
     for line in (_DATA / "phrase_words.txt").read_text(encoding="utf-8").splitlines():
         line = line.split("#", 1)[0]
@@ -108,6 +108,8 @@ class Lexicon:
         if learned and self.apart is not None and self.apart(lemma, separated):
             return False    # annotated as the plain verb and a direction ("lift the eggs out")
         senses = self.wn.synsets(lemma, "v")
+        if learned and senses and self.joined(lemma) >= 2:
+            return True     # annotated joined ("cut out the scones"), whatever WordNet's first sense is
         # (or one whose usual sense is itself an action the robot knows: "shut down the computer")
         if not any(s.lexname() in _PHYSICAL_VERBS for s in senses) and not (
                 senses and self._acts(senses[0], 0) and senses[0].lexname() not in _MENTAL_VERBS):

@@ -134,6 +134,11 @@ class ObjectBuilder:
         """``build`` for an object or landmark of instruction ``b`` that may be a pronoun: that
         resolves to the thing(s) ``coref.py`` scores best ("wash them": the shelves and the drawers).
         ``place``: the landmark of a place, where "a glass of coffee" is the glass."""
+        pair = _other_of_pair(tok)
+        if pair is not None:    # "hold the base with one hand and lift the arm with the other": the other hand
+            obj, _ = self.build(pair, None)
+            if obj is not None:
+                return [(replace(obj, coref=True, adjectives=(), preps=(), quantity=None, group=(), mentions=()), set())]
         if self.is_pronoun(tok):
             # ("with the other one": the other of a pair named before, as "it" would name it)
             # ("buff the screen with a dry one": a tool is no other of the thing worked on; the cloth
@@ -163,6 +168,17 @@ class ObjectBuilder:
     def mentioned(self, tokens) -> Obj | None:
         """The last thing named among ``tokens`` ("When the grill is hot, lay the fillets on it")."""
         return next((obj for _, obj in self.named(tokens)), None)
+
+
+def _other_of_pair(tok: Token) -> Token | None:
+    """"the other" (or "the other one") standing for a noun, after "one <noun>" earlier in the
+    step: that noun ("with one hand ... with the other")."""
+    if tok.lower_ not in ("other", "one") or not any(c.lower_ == "the" for c in tok.children):
+        return None
+    if tok.lower_ == "one" and not any(c.lower_ == "other" for c in tok.children):
+        return None
+    return next((t for t in reversed(tok.doc[:tok.i]) if t.pos_ == "NOUN"
+                 and any(c.lower_ == "one" and c.dep_ in ("nummod", "det") for c in t.children)), None)
 
 
 def _glued_head(tok: Token, lex) -> Token | None:

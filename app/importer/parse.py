@@ -32,7 +32,7 @@ from app.importer import complements as C
 from app.importer import quantity as Q
 from app.importer import syntax as S
 from app.importer.coref import FILLING
-from app.importer.lexicon import Lexicon
+from app.importer.lexicon import Lexicon, phrase_words
 from app.importer.objects import ObjectBuilder
 from app.importer.types import Instr, Obj, Prep, Quant, Word
 from app.importer.verbs import VerbFinder
@@ -237,6 +237,8 @@ class SemanticParser:
                     #                 "pour liquid onto it" are)
                 if d.dep_ != "pobj" and self.lex.adverb_only(tok):
                     continue        # "store it indoors": where, not what
+                if tok.lower_ in phrase_words()["quantifiers"] and not any(c.dep_ == "prep" for c in tok.children):
+                    continue        # "don't sand off too much": how much, no thing
                 for obj, qtoks in self.objects.build_all(tok, b, ante):
                     b.objects.append(obj)
                     b.quantity_tokens |= qtoks

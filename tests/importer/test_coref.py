@@ -278,3 +278,17 @@ def test_a_substitute_tool_is_the_tool_named_before_not_another_of_the_thing_wor
 def test_what_is_shaken_after_a_cap_is_screwed_on_is_the_bottle(parse):
     *_, shaken = parse("Fill the jar with warm water, screw the lid on and shake it hard.")
     assert [o.noun.lemma for o in shaken.objects] == ["jar"]
+
+
+def test_the_other_after_one_thing_of_a_pair_is_the_other_of_that_thing(parse):
+    """"hold the base down with one hand and lift the arm with the other": the other hand."""
+    held, lifted = parse("Hold the base down with one hand and lift the lever with the other.")
+    assert [(p.word, [o.noun.lemma for o in p.objects]) for p in lifted.preps] == [("with", ["hand"])]
+
+
+def test_what_is_kneaded_is_the_dough_not_the_water_poured_into_it(parse):
+    steps = ["Pour the water into the flour and stir until a dough forms.", "Knead it on a floured surface."]
+    from app.importer.service import get_importer, StepText
+    formal = get_importer().import_steps("t", [StepText(s) for s in steps], require_instructions=False)
+    kneaded = formal.steps[1].instructions[0]
+    assert [o.noun.lemma for o in kneaded.objects] == ["dough"]

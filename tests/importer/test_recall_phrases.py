@@ -820,3 +820,14 @@ def test_a_manner_phrase_names_no_referent(parse):
     """"lay the beans on the tray in a single layer and put it in the freezer": the tray."""
     _, put = parse("Lay the beans on the baking tray in a single layer and put it in the freezer.")
     assert [o.noun.lemma for o in put.objects] == ["baking_tray"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Don't sand off too much.", ("sand", (), frozenset())),                     # how much, no thing
+    ("Snap a row of staples off the strip.", ("snap", ("staple",), frozenset({("off", ("strip",))}))),
+    ("Keep a spare stick of staples in the drawer.", ("keep", ("staple",), frozenset({("in", ("drawer",))}))),
+    ("Cut out the biscuits with a round cutter.", ("cut_out", ("biscuit",), frozenset({("with", ("cutter",))}))),
+])
+def test_amount_words_and_phrasal_verbs_annotators_write_joined(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
