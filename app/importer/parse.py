@@ -193,7 +193,7 @@ class SemanticParser:
         dobjs = [d for d in dobjs if all(d.i != g.i for _, g in landed)]
         # "spread mulch 2 inches/dobj (5 cm) deep around/prep<inches the base": a measure behind the
         # object says how deep, an amount; its phrases are the verb's
-        measures = [d for d in dobjs[1:] if S.dimension(d)]
+        measures = [d for d in dobjs[1:] if S.dimension(d) or S.target_measure(d)]
         dobjs = [d for d in dobjs if d not in measures]
         prep_toks += [p for d in measures for p in d.children if p.dep_ == "prep" and p.lower_ != "of"]
         # "take the doormat outside": a direction the thing goes, a particle of the verb's use

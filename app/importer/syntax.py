@@ -126,6 +126,13 @@ def noun_before_particle(dobj: Token, lex: Lexicon) -> Token | None:
 _DIMENSIONS = {"deep", "thick", "long", "wide", "high", "tall", "apart"}
 
 
+def target_measure(tok: Token) -> bool:
+    """"trim the wick to/quantmod 1/4 inch/dobj": the length it is cut to, an amount."""
+    unit = Q.unit_of(tok)
+    return unit is not None and unit.kind == "amount" and any(c.dep_ == "nummod" for c in tok.children) \
+        and any(c.lower_ == "to" and c.i < tok.i for c in tok.subtree)
+
+
 def dimension(tok: Token) -> bool:
     """"spread mulch 2 inches/dobj (5 cm) deep": a measure followed by the dimension it gives (an
     amount in parentheses between) says how deep, it is no thing acted on."""
@@ -498,6 +505,10 @@ def gapped(verb: Token, dobjs: list[Token], preps: list[Token]) -> list[tuple[To
             continue    # "heat the oil in a wok or a large pan over high heat": another landmark, no object
         if determined(dobjs[0]) and not determined(noun):
             continue    # "transfer the chickpeas to a processor and pulse into ...": no object like the first
+        # ("over the steps and the slope by the garage": a second landmark, "by" says which slope)
+        inside = noun.i in {t.i for t in first.subtree}
+        if inside and own and own[0].lower_ != first.lower_ and own[0].lower_ not in GOAL_PREPS | {"into", "onto"}:
+            continue
         if own and _parallel(first, own[0]) and not any(noun.i in {t.i for t in n.subtree} for n, _ in out):
             out.append((noun, own))
     return out

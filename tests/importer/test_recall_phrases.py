@@ -831,3 +831,15 @@ def test_a_manner_phrase_names_no_referent(parse):
 def test_amount_words_and_phrasal_verbs_annotators_write_joined(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the length it is cut to is an amount
+    ("Trim the wick to 1/4 inch (6 mm) before you light the candle.", ("trim", ("wick",), frozenset())),
+    # a second landmark that "by" describes is no gapped command
+    ("scatter about 1 cup (250 g) of grit over the steps and the slope by the shed",
+     ("scatter", ("grit",), frozenset({("over", ("step", "slope"))}))),
+])
+def test_target_lengths_and_landmarks_described_by_a_locative(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
