@@ -377,8 +377,10 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
             out.append(t)   # "... with the scouring pad and hose/VB/conj<pad the grate down": a command hung on a noun
             continue
         opening = next((w for w in sent if w.is_alpha), None)
-        if then and doc[j + 1].text == "," and t.tag_ == "VB" and opening is not None and opening.pos_ != "VERB" \
-                and parser.lex.is_base_verb(opening.lower_) and t.is_ancestor(opening):
+        if doc[j + 1].text == "," and t.tag_ == "VB" and opening is not None and opening.pos_ != "VERB" \
+                and parser.lex.is_base_verb(opening.lower_) and t.is_ancestor(opening) \
+                and (then or opening.dep_ in ("advcl", "dep") and opening.head.i == t.i):
+            # ("Tip/NN/advcl<bring in the lentils, the tomatoes and the stock, bring everything to a boil")
             out.append(t)   # "Tug/NNP the blade/nsubj<lower gently, then lower the arm": the first command missed
             continue
         if t.pos_ not in ("NOUN", "PROPN", "X", "INTJ") and not (t.pos_ == "ADJ" and (

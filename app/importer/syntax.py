@@ -437,8 +437,12 @@ def main_after_subordinate(verb: Token) -> bool:
 def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""
-    return subject.i < verb.i and verb.doc[subject.right_edge.i + 1].text == "," and subject.right_edge.i + 2 == verb.i \
-        and any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start])
+    end = subject.right_edge.i - (subject.right_edge.text == ",")    # (the comma may hang on the subject)
+    if not (subject.i < verb.i and verb.doc[end + 1].text == "," and end + 2 == verb.i):
+        return False
+    # ("Tip in the lentils, the tomatoes/nsubj and the stock, bring ...": the rest of a list of things)
+    return any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \
+        or subject.left_edge.i > verb.sent.start and verb.doc[subject.left_edge.i - 1].text == ","
 
 
 def inside_clause(tok: Token, verb: Token) -> bool:

@@ -288,3 +288,11 @@ def test_a_command_the_parser_made_an_adverbial_clause_behind_a_comma_is_read(pa
     """"Empty/JJ all the pockets, close/advcl the zippers and fasten the buttons": three commands."""
     assert [_core(i)[0] for i in parse("Empty all the bins, close the lids and fasten the clips.")] == [
         "empty", "close", "fasten"]
+
+
+def test_a_list_of_things_between_commas_is_no_subject_of_the_next_command(parse):
+    """"Tip/NN in the lentils, the tomatoes/nsubj and the stock, bring everything to a boil": three commands."""
+    cores = [_core(i) for i in parse(
+        "Tip in the beans, the carrots and the stock, bring everything to a boil and then lower the heat.")]
+    assert [c[0] for c in cores] == ["tip", "bring", "lower"]
+    assert cores[0][1] == ("bean", "carrot", "stock")
