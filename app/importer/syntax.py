@@ -752,15 +752,19 @@ def command_in_clause(d: Token, command: Token, lex) -> bool:
     if any(c.dep_ in ("nsubj", "nsubjpass", "aux", "auxpass") for c in d.children) \
             or not any(c.dep_ == "dobj" for c in d.children):
         return False
-    if d.doc[d.i - 1].lower_ not in ("and", "or", "then"):
+    j = d.i - 1
+    while j > 0 and d.doc[j].lower_ in ("never", "not", "n't", "do", "always"):
+        j -= 1      # ("..., and never use/conj<go indoor lights on an outdoor tree")
+    if d.doc[j].lower_ not in ("and", "or", "then"):
         return False
+    comma = d.doc[j - 1].text == ","
     head = d.head
     # ("wrap any ears you don't eat in foil and keep them in the fridge": a relative clause has its
     # object in the gap, so a verb behind it with a pronoun object of its own is the next command)
     back = head.dep_ == "relcl" and any(c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in d.children)
-    if not back and any(c.dep_ == "nsubj" and c.lower_ in ("you", "we", "i") for c in head.children):
+    if not back and not (comma and j < d.i - 1) and any(c.dep_ == "nsubj" and c.lower_ in ("you", "we", "i") for c in head.children):
         return False    # "if you treat them gently and keep them dry": the reader's, in the same clause
-    if d.doc[d.i - 2].text != "," and (any(c.dep_ == "mark" and c.lower_ in _REASONS for c in head.children)
+    if not comma and (any(c.dep_ == "mark" and c.lower_ in _REASONS for c in head.children)
                                        or any(c.dep_ == "aux" and c.tag_ == "MD" for c in head.children)):
         return False    # "because it can soak into the wall and swell the wood": the reason goes on
     return head.pos_ in ("VERB", "AUX", "ADJ") and head.dep_ in ("advcl", "relcl", "ccomp", "acl") \

@@ -125,8 +125,11 @@ class VerbFinder:
                 # "wring out the towel until it stops and lay/conj<stops it flat", "fold shirts that
                 # crease and lay/conj<crease them flat": a verb with an object of its own, coordinated
                 # with a verb of a clause below the command, is the next command
-                queue.extend((d, True) for d in tok.subtree if S.command_in_clause(d, tok, self.lex)
-                             or S.verb_taken_for_noun(d, self.lex))
+                # (such a verb's clause is no command: "when you go to bed or leave/conj<go the house, and
+                # never use/conj<go ..." is "use" only)
+                # ("lay/VBD it flat": a base form the tagger took for a past is repaired)
+                queue.extend((d, d.tag_ != "VB" or not S.command_in_clause(d, tok, self.lex)) for d in tok.subtree
+                             if S.command_in_clause(d, tok, self.lex) or S.verb_taken_for_noun(d, self.lex))
 
     def _verb_like(self, tok: Token, commanded: bool = False) -> list[tuple[Token, bool]]:
         if S.noun_taken_for_verb(tok, self.lex):

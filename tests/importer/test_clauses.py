@@ -296,3 +296,11 @@ def test_a_list_of_things_between_commas_is_no_subject_of_the_next_command(parse
         "Tip in the beans, the carrots and the stock, bring everything to a boil and then lower the heat.")]
     assert [c[0] for c in cores] == ["tip", "bring", "lower"]
     assert cores[0][1] == ("bean", "carrot", "stock")
+
+
+def test_a_negated_command_behind_comma_and_closes_a_when_clause(parse):
+    """"... when you go to bed or leave the house, and never use indoor lights outside": two commands
+    (going to bed and leaving the house are the reader's, in the clause)."""
+    cores = [_core(i) for i in parse(
+        "Turn the fan off when you go to bed or leave the room, and never use the fan near water.")]
+    assert [c[0] for c in cores] == ["turn_off", "use"]
