@@ -373,6 +373,12 @@ class Lexicon:
         word = tok.lower_
         return len(self.wn.synsets(word, "a")) + len(self.wn.synsets(word, "s")) > len(self.wn.synsets(word, "n"))
 
+    def quantifier_head(self, tok: Token) -> bool:
+        """"most", "half", "some", "all" heading "X of it": a part, no thing of its own (the test of
+        ``ObjectBuilder.build`` for "most of the fat")."""
+        return tok.pos_ in ("ADJ", "DET", "PRON", "NUM") or tok.lower_ in ("half", "rest", "part", "bit") \
+            or self.tagged_count(tok.lower_, "n") < self.tagged_count(tok.lower_, "a")
+
     def adverb_only(self, tok: Token) -> bool:
         """"store it indoors/NNS": a bare word the tagger took for a noun that WordNet knows as an
         adverb and in no noun sense (of the word or its singular)."""

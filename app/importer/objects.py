@@ -148,6 +148,10 @@ class ObjectBuilder:
             if kind is not None:    # "fold the right corner over the left one": another of the kind just named
                 return [(replace(kind, coref=True, adjectives=(), preps=(), quantity=None, group=(), mentions=()), set())]
             return [(replace(o, coref=True, quantity=None, group=(), mentions=()), set()) for o in self.coref.resolve(tok, b, ante)]
+        part = _part_of_pronoun(tok)
+        if part is not None and self.lex.quantifier_head(tok):
+            # "scoop most of it into a can": a part of what the pronoun names, scored as the pronoun is
+            return [(replace(o, coref=True, quantity=None, group=(), mentions=()), set()) for o in self.coref.resolve(part, b, ante)]
         if place and self.lex.is_container(tok.lemma_.lower()) and Q.unit_of(tok) is not None:
             return [(Obj(Word(self.lex.noun_lemma(tok.lemma_.lower(), tok.lower_), "NOUN")), set())]
         obj, qtoks = self.build(tok, b.prior or ante)   # "the bottom of it": the previous instruction's object
@@ -168,6 +172,13 @@ class ObjectBuilder:
     def mentioned(self, tokens) -> Obj | None:
         """The last thing named among ``tokens`` ("When the grill is hot, lay the fillets on it")."""
         return next((obj for _, obj in self.named(tokens)), None)
+
+
+def _part_of_pronoun(tok: Token) -> Token | None:
+    """The pronoun of "most of it", "half of them", "some of it", else None."""
+    of = next((c for c in tok.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    inner = next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
+    return inner if inner is not None and inner.lower_ in ("it", "them") else None
 
 
 def _other_of_pair(tok: Token) -> Token | None:

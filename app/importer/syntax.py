@@ -564,6 +564,8 @@ def absolute_with(p: Token) -> bool:
     if pobj is None or pobj.i + 1 >= len(doc) or doc[pobj.i + 1].lower_ not in ABSOLUTE_STATES:
         return False
     after = doc[pobj.i + 2] if pobj.i + 2 < len(doc) else None     # "with the sauce on the side" is a place
+    if after is not None and Lexicon.complex_preposition(f"{doc[pobj.i + 1].lower_} {after.lower_}"):
+        return False    # "fill it with hot water up to the line": "up to" is a preposition of its own
     return after is None or not after.is_alpha or after.pos_ in ("CCONJ", "SCONJ", "ADP", "ADV", "PART")
 
 

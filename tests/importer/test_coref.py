@@ -292,3 +292,11 @@ def test_what_is_kneaded_is_the_dough_not_the_water_poured_into_it(parse):
     formal = get_importer().import_steps("t", [StepText(s) for s in steps], require_instructions=False)
     kneaded = formal.steps[1].instructions[0]
     assert [o.noun.lemma for o in kneaded.objects] == ["dough"]
+
+
+def test_most_of_it_is_scored_as_it_is_and_what_is_scooped_is_stuff(parse):
+    from app.importer.service import get_importer, StepText
+    steps = ["Brown the mince in a large pan.", "Spoon off the fat. Tilt the pan and scoop most of it into an old jar."]
+    formal = get_importer().import_steps("t", [StepText(s) for s in steps], require_instructions=False)
+    scooped = formal.steps[1].instructions[-1]
+    assert [o.noun.lemma for o in scooped.objects] == ["fat"]

@@ -843,3 +843,9 @@ def test_amount_words_and_phrasal_verbs_annotators_write_joined(parse, text, exp
 def test_target_lengths_and_landmarks_described_by_a_locative(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_up_to_behind_a_with_landmark_is_no_absolute_phrase(parse):
+    """"with hot water up to the line": the water is what fills it ("with the lid up" would be a pose)."""
+    (ins,) = parse("Fill the kettle with cold water up to the mark.")
+    assert ("with", ("water",)) in _core(ins)[2]
