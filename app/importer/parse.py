@@ -429,7 +429,7 @@ class SemanticParser:
             if p.i in sweeps:
                 continue    # "from top to bottom": a manner
             if previous is not None and S.modifies_landmark(previous, p) and not self._relative_place(p) \
-                    and not self._inner_place(previous, p) \
+                    and not self._inner_place(previous, p) and not self._amount_landmark(previous) \
                     or S.elliptic_condition(p) \
                     or (p.lower_ == "for" and p.i < verb.i) \
                     or p.i > 0 and p.doc[p.i - 1].tag_ in ("JJS", "JJR") and p.lower_ in ("to", "than"):
@@ -531,6 +531,12 @@ class SemanticParser:
         # (a region filled or covered with something: "dig out a hole on the oasis" places the hole)
         filled = any(t.dep_ == "prep" and t.lower_ == "with" and t.i > p.i for t in b.verb.subtree)
         return own or filled and self.lex.region(b.objects[-1].noun.lemma)
+
+    def _amount_landmark(self, goal: Token) -> bool:
+        """"fold it in half around the filling": an amount (half, thirds) is no place a locative could
+        describe; the phrase behind it is the action's."""
+        pobj = next((c for c in goal.children if c.dep_ == "pobj"), None)
+        return pobj is not None and self.lex.lexnames(self.lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_), top=1) == ["noun.quantity"]
 
     def _inner_place(self, goal: Token, p: Token) -> bool:
         """"in the fridge on a middle shelf", "in the cupboard on the top shelf": behind an appliance

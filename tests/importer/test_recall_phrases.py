@@ -849,3 +849,10 @@ def test_up_to_behind_a_with_landmark_is_no_absolute_phrase(parse):
     """"with hot water up to the line": the water is what fills it ("with the lid up" would be a pose)."""
     (ins,) = parse("Fill the kettle with cold water up to the mark.")
     assert ("with", ("water",)) in _core(ins)[2]
+
+
+def test_a_locative_behind_an_amount_landmark_is_the_action_s(parse):
+    """"fold it in half around the filling": no half is described by "around" (a guard of the rule
+    that "around" behind a goal's landmark describes it: "into the loop around your neck")."""
+    (ins,) = parse("Fold each tortilla in half around the filling.")
+    assert _core(ins) == ("fold", ("tortilla",), frozenset({("in", ("half",)), ("around", ("filling",))}))
