@@ -47,6 +47,8 @@ _COVERING = {"over", "onto", "on"}              # "spread the butter over the co
 _ABSTRACT = frozenset({"noun.act", "noun.cognition", "noun.communication", "noun.feeling", "noun.motive",
                        "noun.time", "noun.event", "noun.attribute", "noun.state", "noun.relation", "noun.process"})
 _STUFF = ("FluidTangibleThing", "Granular")
+_REMOVING = frozenset({"off", "off_of", "from"})
+_REMOVED_STUFF = ("Dirtiness", "LayerOfSubstance", "Ice")   # stuff scraped or knocked off is gone
 FILLING = frozenset({"fill", "refill", "fill_up"})      # what takes the shape of its container
 _POURING = frozenset({"pour", "ladle", "spoon", "scoop", "scrape", "tip", "drizzle"})
 _SOME = frozenset({"little", "bit", "dab", "dollop", "blob"})
@@ -210,9 +212,14 @@ class Resolver:
         for age, x in enumerate(reversed(instrs)):
             numbers = self._numbers(x.verb.doc)
             said = self._pronoun_number(x)
+            # ("knock the ice off the scraper and put it on the floor": the stuff taken off is gone,
+            # the thing it was on is what is meant next)
+            removed = any(w in _REMOVING for w, objs in x.preps if objs) and bool(x.objects) and all(
+                self._stuff(o) or self.is_one(o, _REMOVED_STUFF) for o in x.objects)
             for word, objs in reversed(x.preps):
                 filling = word == "with" and x.lemma in FILLING     # "fill the pot with water": the water is in it
-                found += [Candidate((o,), self._plural(o, numbers, said), "landmark", age, filling) for o in reversed(objs)]
+                role = "object" if removed and word in _REMOVING else "landmark"
+                found += [Candidate((o,), self._plural(o, numbers, said), role, age, filling) for o in reversed(objs)]
             into = any(w in _CONTAINING for w, objs in x.preps if objs)
             # (what is spread, poured or sprinkled over a thing is on it now, stuff or not: butter)
             covered = any(w in _COVERING for w, objs in x.preps if objs)
@@ -223,8 +230,8 @@ class Resolver:
                 self._stuff(o) or bool(_SOME & set(o.adjectives)) or x.lemma in _POURING)
             group = tuple(x.objects)
             if len(group) > 1:
-                found.append(Candidate(group, True, "object", age, all(map(stuff, group))))
-            found += [Candidate((o,), self._plural(o, numbers, said), "member" if len(group) > 1 else "object", age,
+                found.append(Candidate(group, True, "member" if removed else "object", age, all(map(stuff, group))))
+            found += [Candidate((o,), self._plural(o, numbers, said), "member" if len(group) > 1 or removed else "object", age,
                                 stuff(o)) for o in group]
         return found
 

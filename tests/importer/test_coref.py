@@ -300,3 +300,14 @@ def test_most_of_it_is_scored_as_it_is_and_what_is_scooped_is_stuff(parse):
     formal = get_importer().import_steps("t", [StepText(s) for s in steps], require_instructions=False)
     scooped = formal.steps[1].instructions[-1]
     assert [o.noun.lemma for o in scooped.objects] == ["fat"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the ice knocked off is gone: "it" is the scraper
+    ("Knock the ice off the scraper and put it in the boot.", "scraper"),
+    # food taken out is kept: "it" is the food
+    ("Take the food out of the fridge and put it in a cooler.", "food"),
+])
+def test_stuff_knocked_or_scraped_off_a_thing_leaves_the_thing_as_the_referent(parse, text, expected):
+    _, put = parse(text)
+    assert [o.noun.lemma for o in put.objects] == [expected]
