@@ -332,6 +332,7 @@ def test_a_noun_written_in_the_plural_is_no_substance(untrained):
 @pytest.mark.parametrize("text, lemma, concept", [
     ("Lift the plastic cover off the tap.", "cover", "Covering-Protective"),
     ("Pull the plastic tab off the cartridge.", "tab", "Strip-Piece"),
+    ("Wipe the rear window with a dry cloth.", "rear_window", "Window-Household"),
     ("Clean the metal terminal with a dry cloth.", "terminal", "ElectricalConnector"),
     ("Wipe the window frame with a damp sponge.", "window_frame", "Frame-Structure"),
 ])
