@@ -185,7 +185,7 @@ class Resolver:
                 head = S.coordination_head(t)
                 role = "subject" if head.dep_ in ("nsubj", "nsubjpass") else "introduced" if _introduced(head) else "named"
                 listed = [by_token[c.i] for c in S.coordinated(head) if c.i in by_token]
-                if t is head and len(listed) > 1:
+                if t.i == head.i and len(listed) > 1:
                     # "if the wood has cracks or holes, fill them": the things named together
                     found.append(Candidate(tuple(listed), True, role, age))
                 found.append(Candidate((o,), t.tag_ in PLURAL_TAGS, "member" if len(listed) > 1 else role, age))

@@ -11,7 +11,8 @@ from app.importer import quantity as Q
 from app.importer.lexicon import DIRECTIONS, PHYSICAL, Lexicon
 
 PAREN = re.compile(r"\(([^()]*)\)")
-_AMOUNT_GOES_ON = re.compile(r"(?:of|deep|thick|long|wide|high|tall|apart)\b")
+_DIMENSIONS = frozenset({"deep", "thick", "long", "wide", "high", "tall", "apart"})    # "2 inches deep"
+_AMOUNT_GOES_ON = re.compile(r"(?:of|" + "|".join(sorted(_DIMENSIONS)) + r")\b")
 # ", stems down", ", skin side down": how the thing lies, an absolute phrase the small model reads
 # as a clause with its own verb ("stems/VBZ"); cut like an aside (and no command of its own)
 POSE = re.compile(r",\s+(?:the\s+)?[A-Za-z]+(?:\s+side)?\s+(?:down|up)(?=\s*(?:[.;,]|$))|(?<=[a-z])\s+face\s+(?:down|up)\b"
@@ -123,9 +124,6 @@ def noun_before_particle(dobj: Token, lex: Lexicon) -> Token | None:
                  and lex.has_noun(c.lower_) and not lex.has_adjective(c.lower_)), None)
 
 
-_DIMENSIONS = {"deep", "thick", "long", "wide", "high", "tall", "apart"}
-
-
 def target_measure(tok: Token) -> bool:
     """"trim the wick to/quantmod 1/4 inch/dobj": the length it is cut to, an amount."""
     unit = Q.unit_of(tok)
@@ -215,7 +213,7 @@ def original_offset(offset: int, removed: list[tuple[int, int]]) -> int:
 
 def coordination_head(tok: Token) -> Token:
     """The first noun of the list ``tok`` is in (``tok`` itself when it is in none)."""
-    while tok.dep_ == "conj" and tok.head is not tok:
+    while tok.dep_ == "conj" and tok.head.i != tok.i:
         tok = tok.head
     return tok
 
