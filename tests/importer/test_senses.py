@@ -296,6 +296,9 @@ def test_garden_and_plumbing_nouns_take_their_household_sense(text, lemma, synse
     ("Cut the bread into slices.", "cut", "CuttingInPieces"),                   # food is no plant pruned
     ("Spray the cleaner onto the mirror.", "spray", "Spraying"),                # a jet of droplets
     ("Thread the needle.", "thread", "PuttingSomethingIntoSomething"),
+    ("Knock the ice off the scraper.", "knock", "RemovingSomething"),           # knocked off: taken away
+    ("Kneel beside the flower bed.", "kneel", "VoluntaryBodyMovement"),
+    ("Blanch the beans for 3 minutes.", "blanch", "BoilingFood"),
 ])
 def test_diy_and_garden_actions_are_the_ones_the_golds_agree_on(text, lemma, action):
     (ins, *_), _ = get_importer().instructions(text)

@@ -702,6 +702,8 @@ refinements:
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion, Bread-Slice]}
   # cutting a living plant (grass, a bush) is pruning it; cutting food is not
   - {from: [CuttingSomething], exact: true, to: Pruning, object_is_a: [Plant]}
+  # knocking or tapping something off something is taking it away ("knock the ice off the scraper")
+  - {from: [TouchingSomething], exact: true, to: RemovingSomething, prepositions: ["off", "off_of", "from"]}
   # pulling something out of or off something is taking it away from there
   - {from: [PullingAnObject], exact: true, to: RemovingSomething, prepositions: ["out_of", "off", "off_of", "from"]}
   # pushing something into something is putting it there ("push the stick into the mold")
