@@ -286,19 +286,15 @@ def test_the_other_after_one_thing_of_a_pair_is_the_other_of_that_thing(parse):
     assert [(p.word, [o.noun.lemma for o in p.objects]) for p in lifted.preps] == [("with", ["hand"])]
 
 
-def test_what_is_kneaded_is_the_dough_not_the_water_poured_into_it(parse):
-    steps = ["Pour the water into the flour and stir until a dough forms.", "Knead it on a floured surface."]
-    from app.importer.service import get_importer, StepText
-    formal = get_importer().import_steps("t", [StepText(s) for s in steps], require_instructions=False)
-    kneaded = formal.steps[1].instructions[0]
+def test_what_is_kneaded_is_the_dough_not_the_water_poured_into_it(parser):
+    ante = parser.parse_step("Pour the water into the flour and stir until a dough forms.").antecedent
+    (kneaded,) = parser.parse_step("Knead it on a floured surface.", ante).instructions
     assert [o.noun.lemma for o in kneaded.objects] == ["dough"]
 
 
-def test_most_of_it_is_scored_as_it_is_and_what_is_scooped_is_stuff(parse):
-    from app.importer.service import get_importer, StepText
-    steps = ["Brown the mince in a large pan.", "Spoon off the fat. Tilt the pan and scoop most of it into an old jar."]
-    formal = get_importer().import_steps("t", [StepText(s) for s in steps], require_instructions=False)
-    scooped = formal.steps[1].instructions[-1]
+def test_most_of_it_is_scored_as_it_is_and_what_is_scooped_is_stuff(parser):
+    ante = parser.parse_step("Brown the mince in a large pan.").antecedent
+    scooped = parser.parse_step("Spoon off the fat. Tilt the pan and scoop most of it into an old jar.", ante).instructions[-1]
     assert [o.noun.lemma for o in scooped.objects] == ["fat"]
 
 
