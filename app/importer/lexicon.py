@@ -33,6 +33,7 @@ _PHYSICAL_VERBS = frozenset({"verb.contact", "verb.motion", "verb.change", "verb
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 # things with shelves and drawers of their own; choosing; openings and empty spaces (``Lexicon._under``)
 _HOLDING_PLACES = frozenset({"home_appliance.n.01", "furniture.n.01", "storage_space.n.01", "room.n.01"})
+_ROOMS = frozenset({"room.n.01", "building.n.01"})     # a room itself, any building (a shed, a garage)
 _CHOOSING = frozenset({"choose.v.01"})
 _REGIONS = frozenset({"opening.n.01", "space.n.02", "crevice.n.01"})
 
@@ -226,9 +227,17 @@ class Lexicon:
         return not kinds & {"heat", "cook"}
 
     def holds_places(self, lemma: str) -> bool:
-        """The noun's first sense is an appliance, a piece of furniture, a storage space or a room (a
-        fridge, a wardrobe, a cupboard, a pantry): a thing with shelves and drawers of its own."""
-        return self._under(lemma, "n", _HOLDING_PLACES, itself=False)
+        """The noun's first sense is an appliance, a piece of furniture, a storage space, a room or a
+        building (a fridge, a wardrobe, a cupboard, a pantry, a shed): a thing with places of its own."""
+        return self._under(lemma, "n", _HOLDING_PLACES, itself=False) or self.room(lemma)
+
+    def shelf(self, lemma: str) -> bool:
+        """The noun's first sense is a shelf (a part of the room or cupboard it is in)."""
+        return self._under(lemma, "n", frozenset({"shelf.n.01"}))
+
+    def room(self, lemma: str) -> bool:
+        """The noun's first sense is a room or a building (a kitchen, a shed, a garage)."""
+        return self._under(lemma, "n", _ROOMS)
 
     def chooses(self, lemma: str) -> bool:
         """WordNet's first sense is a choosing ("choose", "select", "pick"): what its "with"

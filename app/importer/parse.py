@@ -430,6 +430,7 @@ class SemanticParser:
                 continue    # "from top to bottom": a manner
             if previous is not None and S.modifies_landmark(previous, p) and not self._relative_place(p) \
                     and not self._inner_place(previous, p) and not self._amount_landmark(previous) \
+                    and not self._held_place(S.prep_parts(previous, self.lex)[0], p, previous) \
                     or S.elliptic_condition(p) \
                     or (p.lower_ == "for" and p.i < verb.i) \
                     or p.i > 0 and p.doc[p.i - 1].tag_ in ("JJS", "JJR") and p.lower_ in ("to", "than"):
@@ -488,13 +489,30 @@ class SemanticParser:
             b.quantities.append(level)
         return b
 
-    def _held_place(self, word: str, q: Token) -> bool:
+    def _held_place(self, word: str, q: Token, goal: Token | None = None) -> bool:
         """"lay them on a towel on the counter", "keep it in a container in the fridge": behind a
         goal, a second place that is furniture, an appliance or a room is where the action goes too
-        (not a fixture: "pour it into a colander in the sink" says which colander, as comp_ehow's gold has it)."""
+        (not a fixture: "pour it into a colander in the sink" says which colander, as comp_ehow's gold has it).
+        With ``goal``, the parser hung both phrases on the verb; then only a room or a building is the
+        action's ("set it on a table in a dry room"), and never behind a shelf, which belongs to its
+        room ("on the shelf in the pantry" says which shelf)."""
         pobj = next((c for c in q.children if c.dep_ == "pobj"), None)
-        return word in ("on", "onto", "in", "into") and q.lower_ in ("on", "in") and pobj is not None \
-            and self.lex.holds_places(pobj.lemma_.lower())
+        if pobj is None or word not in ("on", "onto", "in", "into", "with"):
+            return False
+        lemma = self.lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_)
+        if q.lower_ in ("under", "in") and self.lex.is_substance(lemma):
+            return True     # "rinse them in a sieve under cold water", "scrub it with a brush in soapy water"
+        if q.lower_ == "under" and word != "with":
+            # "put it in a bowl under a damp tea towel": a cover over the thing is the action's; a
+            # fixture or furniture above says which ("on the shelf under the sink")
+            return not (self.lex.fixed_in_place(lemma) or self.lex.holds_places(lemma))
+        if word == "with" or q.lower_ not in ("on", "in"):
+            return False
+        if goal is None:
+            return self.lex.holds_places(lemma)
+        first = next((c for c in goal.children if c.dep_ == "pobj"), None)
+        return self.lex.room(lemma) and first is not None and not self.lex.shelf(
+            self.lex.noun_lemma(first.lemma_.lower(), first.lower_))
 
     def _partner_stuff(self, q: Token) -> bool:
         """Every landmark of the "with" phrase is food or stuff (the amount's stuff, for an amount)."""

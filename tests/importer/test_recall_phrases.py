@@ -686,6 +686,34 @@ def test_a_second_place_that_is_furniture_or_an_appliance_is_the_action_s_too(pa
 
 
 @pytest.mark.parametrize("text, expected", [
+    # a stuff the thing is held in or under
+    ("Wash the grapes in a colander under running water.",
+     ("wash", ("grape",), frozenset({("in", ("colander",)), ("under", ("water",))}))),
+    ("Clean the nozzle with an old toothbrush in warm water.",
+     ("clean", ("nozzle",), frozenset({("with", ("toothbrush",)), ("in", ("water",))}))),
+    # a cover over the thing
+    ("Leave the dough in a bowl under a clean cloth.",
+     ("leave", ("dough",), frozenset({("in", ("bowl",)), ("under", ("cloth",))}))),
+    # a room or a building the first place stands in
+    ("Hang the rake on a nail in the garage.", ("hang", ("rake",), frozenset({("on", ("nail",)), ("in", ("garage",))}))),
+    ("Keep the plant on a windowsill in a cool room.",
+     ("keep", ("plant",), frozenset({("on", ("windowsill",)), ("in", ("room",))}))),
+])
+def test_a_second_place_of_stuff_a_cover_or_a_room_is_the_action_s_too(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Put the jars on the shelf in the pantry.", ("put", ("jar",), frozenset({("on", ("shelf",))}))),
+    ("Store the paint on the shelf under the sink.", ("store", ("paint",), frozenset({("on", ("shelf",))}))),
+])
+def test_a_shelf_s_room_and_a_fixture_above_it_say_which_shelf(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
     # "to lock it": an infinitive with an object of its own, no "up to" a lock
     ("Push the lever up to lock it.", ("push", ("lever",), frozenset())),
     ("Pull the lever up to open the valve.", ("pull", ("lever",), frozenset())),   # (as the golds write it)
