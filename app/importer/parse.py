@@ -355,18 +355,20 @@ class SemanticParser:
                 # "stir in the cheese", "stir in a little more sugar", not "soak in water"
                 stuff = bool(pobjs) and all(self.lex.edible_or_stuff(c.lemma_.lower(), c.lower_) and any(
                     d.lower_ in _SOME_STUFF for d in c.subtree if d.i < c.i) for c in pobjs)
+                # "brush on a coat of varnish": an amount of stuff right behind is what goes on
+                coat = p.lower_ == "on" and p.i == verb.i + 1 and bool(pobjs) and all(S.content(c).i != c.i for c in pobjs)
                 if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal)) or (
                         # "plug in vacuum": a verb that takes no place, its particle right behind it
                         p.lower_ == "in" and p.i == verb.i + 1 and pobjs and self.lex.phrasal(phrasal)
                         and not self.lex.takes_place(lemma)) or (
                         p.lower_ == "for" and self.lex.has_verb(phrasal) and self.lex.seeks(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
-                        or (p.lower_ == "in" and p.i == verb.i + 1 and stuff):
+                        or (p.lower_ == "in" and p.i == verb.i + 1 and stuff) or coat:
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a
                     # food is no place); "dry off the glasses" (behind a verb that is no motion)
                     if self.lex.phrasal(phrasal, separated=p.i > verb.i + 1):
                         lemma = phrasal
-                    elif self.lex.phrasal(phrasal, learned=False):
+                    elif self.lex.phrasal(phrasal, learned=False) and not coat:
                         break   # "don't press on the screen": annotated as pressing on a place
                     else:
                         loose = p.lower_

@@ -749,8 +749,11 @@ def command_in_clause(d: Token, command: Token, lex) -> bool:
     a clause below ``command`` (a relative, adverbial or resulting-state clause)."""
     if d.dep_ != "conj" or d.pos_ != "VERB" or not lex.is_base_verb(d.lower_) or d.head.i == command.i:
         return False
+    # ("let them dry and brush on/prep a coat of varnish": a particle read as a preposition)
+    particle = d.i + 1 < len(d.doc) and d.doc[d.i + 1].dep_ == "prep" and d.doc[d.i + 1].head.i == d.i \
+        and lex.phrasal(f"{d.lower_}_{d.doc[d.i + 1].lower_}", learned=False)
     if any(c.dep_ in ("nsubj", "nsubjpass", "aux", "auxpass") for c in d.children) \
-            or not any(c.dep_ == "dobj" for c in d.children):
+            or not (particle or any(c.dep_ == "dobj" for c in d.children)):
         return False
     j = d.i - 1
     while j > 0 and d.doc[j].lower_ in ("never", "not", "n't", "do", "always"):

@@ -141,6 +141,11 @@ class VerbFinder:
                      and self.lex.is_base_verb(tok.lower_) and not any(c.dep_ in _SUBJECTS for c in tok.children))]
         if self.lex.is_base_verb(tok.lower_) and any(c.dep_ == "dobj" for c in tok.children):
             return [(tok, True)]    # "unplug the toaster and empty/ADJ the tray": only a verb takes an object
+        partner = next((c for c in tok.children if c.dep_ == "conj" and c.pos_ == "VERB"), None)
+        if commanded and partner is not None and self.lex.is_base_verb(tok.lower_) \
+                and tok.doc[tok.i + 1].dep_ == "cc" and any(c.dep_ == "dobj" for c in partner.children):
+            # "... and open/JJ and close the shears": a base verb joined to a verb with an object shares it
+            return [(tok, True), (partner, False)]
         # a verb coordinated behind a noun or adverb the parser hung on the verb
         # ("slice in half, quarters, or leave whole"; "remove the pot immediately and pour ...")
         return [(c, False) for c in tok.children if c.dep_ == "conj" and c.pos_ == "VERB"]

@@ -165,3 +165,24 @@ def test_a_verb_the_parser_took_for_a_noun_behind_and_before_until_is_a_command(
         ("put", "PuttingSomethingSomewhere"), ("pulse", "ChoppingSomething")]
     instructions, _ = importer.instructions("Add the flour and sugar for the crust.")
     assert [i.verb.lemma for i in instructions] == ["add"]
+
+
+def test_a_verb_behind_a_clause_with_a_particle_read_as_a_preposition_is_the_next_command(importer):
+    """"let them dry and brush on/prep a coat of varnish": the particle stands for the object, and
+    a coat of a stuff is the stuff put on."""
+    instructions, _ = importer.instructions("Stain the shelves, let them dry overnight and brush on a coat of wax.")
+    assert [i.verb.lemma for i in instructions] == ["stain", "let", "brush"]
+    assert [o.noun.lemma for o in instructions[-1].objects] == ["wax"]
+
+
+def test_a_base_verb_the_tagger_read_as_an_adjective_shares_its_partner_s_object(importer):
+    instructions, _ = importer.instructions("Put a drop of oil on the hinge and open and close the gate a few times.")
+    assert [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in instructions] == [
+        ("put", ("oil",)), ("open", ("gate",)), ("close", ("gate",))]
+
+
+def test_peeling_off_a_wrapping_is_a_command_that_removes_it(importer):
+    """WordNet's first sense of "peel off" is taking off clothes (verb.body), which alone is no robot action."""
+    instructions, _ = importer.instructions("Lift the lamp out of the box and peel off the plastic wrap.")
+    assert [(i.verb.lemma, i.action) for i in instructions] == [
+        ("lift", "LiftingAnObject"), ("peel_off", "RemovingSomething")]
