@@ -247,8 +247,10 @@ class SemanticParser:
             b.last_arg = (d.i, b.objects)
             # "half of the batter into the pan", "a box of baking soda at the back": measured or
             # contained stuff has no place (nor partner: "2 cups of soda with water") of its own
-            stuff = S.contained(d, self.lex)
-            prep_toks += [c for c in stuff.children if c.dep_ == "prep" and c.lower_ in S.STUFF_PREPS] if stuff.i != d.i else []
+            # ("the egg, the butter and the rest of the sugar/pobj into/prep<sugar the milk": of each one listed)
+            for t in S.coordinated(d, b.skip):
+                stuff = S.contained(t, self.lex)
+                prep_toks += [c for c in stuff.children if c.dep_ == "prep" and c.lower_ in S.STUFF_PREPS] if stuff.i != t.i else []
             glued = [t.doc[t.i + 1] for t in S.coordinated(d, b.skip)
                      if t.i + 1 < len(t.doc) and S.noun_taken_for_verb(t.doc[t.i + 1], self.lex)]
             for owner in S.coordinated(d, b.skip) + [c for c in d.children if c.dep_ in ("amod", "advmod", "appos")] + glued:

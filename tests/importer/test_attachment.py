@@ -264,3 +264,10 @@ def test_a_second_object_behind_a_comma_and_in_no_list_renames_the_first(parse):
 def test_an_alternative_whose_conjunct_went_into_a_compound_is_still_listed(parse):
     (ins,) = parse("Wipe it with a soft cloth or paper towels.")
     assert _core(ins)[2] == frozenset({("with", ("cloth", "paper_towel"))})
+
+
+def test_a_goal_hung_on_the_stuff_of_the_last_listed_amount_is_the_action_s(parse):
+    """"the rest of the sugar/pobj into/prep<sugar the milk": an amount of stuff is no place, in any
+    place of a list."""
+    whisk, _ = parse("Whisk the egg, the soft butter and the rest of the sugar into the milk, then beat in the flour.")
+    assert _core(whisk) == ("whisk", ("egg", "butter", "sugar"), frozenset({("into", ("milk",))}))
