@@ -62,7 +62,8 @@ W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) 
 W_AVOID = 2.0       # ... or avoids a kind it is
 W_ACTION = 1.0      # the ontology's preference for the objects of the verb's action is missed
 W_SIDE = 0.5        # a side of a thing ("brush the tops with egg; bake them"): the thing is meant more often
-_SIDES = frozenset({"top", "bottom", "side", "front", "back", "underside", "surface", "half"})
+_SIDES = frozenset({"top", "bottom", "side", "front", "back", "underside", "surface", "half", "outside", "inside",
+                    "exterior", "interior"})
 
 
 @dataclass(frozen=True)

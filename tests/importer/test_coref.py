@@ -209,6 +209,12 @@ def test_a_side_of_a_thing_is_less_likely_the_referent_than_the_thing(parser):
     assert [(o.noun.lemma, o.coref) for o in ins.objects] == [("roll", True)]
 
 
+def test_the_outside_of_a_thing_is_less_likely_the_referent_than_the_thing(parser):
+    """"Wipe the outside of the kettle ... never put it in the sink": the kettle."""
+    text = "Wipe the outside of the kettle with a soft cloth, but never put it in the sink."
+    assert _referent(parser, text) == [("kettle", True)]
+
+
 def test_one_after_an_article_and_adjective_stands_for_a_thing_of_the_kind(parser):
     """"over the left one": another corner; "mist a dry one": a towel like the one just named."""
     (ins,) = parser.parse_step("Fold the top corner over the bottom one.").instructions
