@@ -82,7 +82,7 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
         ante = _aside(parser, aside, offset, built, ante)
     built.sort(key=lambda b: b.offset)
     if ante is not None and ante is not antecedent:
-        ante = replace(ante, mentions=parser.objects.coref.mentions(built))
+        ante = replace(ante, mentions=parser.objects.coref.mentions(built) + parser.objects.coref.topics(antecedent))
     for offset, amount in temperatures:
         host = [b for b in built if S.original_offset(S.original_offset(b.offset, removed), squeezed) < offset]
         if host:

@@ -57,7 +57,9 @@ _SPREADING = frozenset({"spread", "pour", "drizzle", "brush", "spoon", "smear", 
 W_NUMBER = 3.0      # "it" for a plural or a group, "them" for a singular
 W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
-ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "landmark": 0.0, "member": 0.0}
+ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "landmark": 0.0, "member": 0.0,
+        "topic": -0.3}     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
+TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named one)
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
 W_AVOID = 2.0       # ... or avoids a kind it is
 W_ACTION = 1.0      # the ontology's preference for the objects of the verb's action is missed
@@ -145,7 +147,7 @@ class Resolver:
         filled = any(c.content and c.role == "landmark" for c in candidates)
 
         def score(c: Candidate) -> float:
-            s = ROLE[c.role] - W_AGE * c.age + (W_LATER if c.role == "landmark" else 0.0)
+            s = ROLE[c.role] - W_AGE * (0 if c.role == "topic" else c.age) + (W_LATER if c.role == "landmark" else 0.0)
             s -= W_SIDE if any(o.noun.lemma in _SIDES for o in c.objs) else 0.0
             if c.plural is not None and c.plural != plural:
                 s -= W_NUMBER
@@ -193,7 +195,10 @@ class Resolver:
         if ante is not None and ante.mentions:
             # the previous step's things, each as old as its instruction there
             for m in ante.mentions:
-                if len(m.objs) > 1 or m.objs[0].noun.lemma not in seen:
+                if m.role == "topic":
+                    if all(o.noun.lemma not in seen for o in m.objs):
+                        found.append(Candidate(m.objs, m.plural, "topic", TOPIC_AGE))
+                elif len(m.objs) > 1 or m.objs[0].noun.lemma not in seen:
                     seen.update(o.noun.lemma for o in m.objs if len(m.objs) == 1)
                     found.append(Candidate(m.objs, m.plural, m.role, len(b.earlier) + 1 + m.age, m.content))
         elif ante is not None and ante.noun.lemma not in seen:
@@ -235,6 +240,24 @@ class Resolver:
             found += [Candidate((o,), self._plural(o, numbers, said), "member" if len(group) > 1 or removed else "object", age,
                                 stuff(o)) for o in group]
         return found
+
+    @staticmethod
+    def topic(title: Obj | None) -> Obj | None:
+        """The thing a how-to's title acts on, as the antecedent its first step starts from: a
+        referent of every step's pronouns that fit it better than the things named lately."""
+        if title is None:
+            return None
+        objs = tuple(o for m in title.mentions if m.role == "object" and len(m.objs) == 1 for o in m.objs)[:1]
+        if not objs:
+            return None
+        plural = next(m.plural for m in title.mentions if m.objs == objs)
+        clean = replace(objs[0], group=(), mentions=())
+        return replace(clean, mentions=(Mention((clean,), plural, "topic", 0),))
+
+    @staticmethod
+    def topics(ante: Obj | None) -> tuple[Mention, ...]:
+        """The title's mention an antecedent carries on to the next step."""
+        return tuple(m for m in ante.mentions if m.role == "topic") if ante is not None else ()
 
     def mentions(self, instrs: list[_Instr]) -> tuple[Mention, ...]:
         """What a step's instructions (in reading order) named, for the pronouns of the next step,

@@ -231,6 +231,11 @@ class Lexicon:
         building (a fridge, a wardrobe, a cupboard, a pantry, a shed): a thing with places of its own."""
         return self._under(lemma, "n", _HOLDING_PLACES, itself=False) or self.room(lemma)
 
+    def creates(self, lemma: str) -> bool:
+        """The verb makes its object ("make", "build", "knit", "cook"): WordNet's first sense is one of creation."""
+        senses = self.wn.synsets(lemma, "v")
+        return lemma == "make" or bool(senses) and senses[0].lexname() == "verb.creation"
+
     def shelf(self, lemma: str) -> bool:
         """The noun's first sense is a shelf (a part of the room or cupboard it is in)."""
         return self._under(lemma, "n", frozenset({"shelf.n.01"}))

@@ -75,10 +75,12 @@ class Importer:
                      *, require_instructions: bool = True) -> FormalHowTo:
         builder = FormalBuilder(self.ontology)
         self.senses.begin_howto([title, *(s.text for s in steps)])   # context for noun senses
-        title_instr, _ = self.instructions(_title_command(title), None)
+        title_instr, title_ante = self.instructions(_title_command(title), None)
         task, task_args = task_of(list(title_instr), builder)
         imported, actions, failures = [], [], []
-        ante: Obj | None = None
+        # (what a title makes does not exist before the last steps: "Make a Paper Snowflake", "fold it")
+        made = bool(title_instr) and self.parser.lex.creates(title_instr[0].verb.lemma)
+        ante: Obj | None = None if made else self.parser.objects.coref.topic(title_ante)
         for index, step in enumerate(steps, start=1):
             instrs, ante = self.instructions(step.text, ante)
             for detail in step.details if not instrs else ():

@@ -313,3 +313,22 @@ def test_most_of_it_is_scored_as_it_is_and_what_is_scooped_is_stuff(parser):
 def test_stuff_knocked_or_scraped_off_a_thing_leaves_the_thing_as_the_referent(parse, text, expected):
     _, put = parse(text)
     assert [o.noun.lemma for o in put.objects] == [expected]
+
+
+def _objects_per_step(title, steps):
+    from app.importer.service import StepText
+
+    formal = get_importer().import_steps(title, [StepText(s) for s in steps])
+    return [[(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in s.instructions] for s in formal.steps]
+
+
+def test_what_the_title_acts_on_is_a_referent_when_the_things_named_lately_do_not_fit():
+    """"How to Plant a Lemon Tree ... Water it deeply": one waters the tree, not the hole just filled."""
+    steps = ["Dig a hole twice as wide as the pot.", "Fill the hole with compost and press it down firmly.",
+             "Water it deeply."]
+    assert _objects_per_step("How to Plant a Lemon Tree", steps)[-1] == [("water", ["lemon_tree"])]
+
+
+def test_what_a_title_makes_is_no_referent_before_it_exists():
+    assert _objects_per_step("Make a Paper Boat", ["Take a sheet of paper.", "Fold it in half."])[-1] == [
+        ("fold", ["paper"])]
