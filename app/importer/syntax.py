@@ -395,17 +395,28 @@ def comma_splice(verb: Token) -> bool:
             and not any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children))   # "the oil will ..., help"
 
 
-def consequence_command(verb: Token) -> bool:
-    """ "Unpopped kernels can hurt your teeth, so remove them": behind ", so" a base-form verb with no
-    subject or auxiliary of its own is a command drawn from the statement before, whoever that
-    statement is about (the statement does not lend it its subject, as "and" would)."""
-    if verb.dep_ != "conj" or verb.tag_ not in ("VB", "VBP") \
-            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "aux") for c in verb.children):
+def consequence_command(verb: Token, lex=None) -> bool:
+    """ "Unpopped kernels can hurt your teeth, so remove them", "a drop of oil works even better,
+    but keep it away from the fabric", "the angle should be 30 degrees, and don't press at all":
+    behind ", so" / ", but" / ", and" / ", or" a base-form verb with no subject or auxiliary of its
+    own (but the "do" of a negation) is a command drawn from the statement before, whoever that
+    statement is about (the statement does not lend it its subject).  With ``lex``, a base verb
+    the tagger took for an adjective counts when it has an object ("so warm/JJ it in the microwave")."""
+    misread = lex is not None and verb.pos_ == "ADJ" and lex.is_base_verb(verb.lower_) \
+        and any(c.dep_ == "dobj" for c in verb.children)
+    if verb.dep_ not in ("conj", "ccomp", "advcl") or verb.i < verb.head.i or not (verb.tag_ in ("VB", "VBP") or misread) \
+            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark") or c.dep_ == "aux" and c.lower_ not in ("do", "does")
+                   for c in verb.children):
         return False
     j = verb.i - 1
-    while j > 0 and verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so":     # ", so carefully remove"
-        j -= 1
-    return j > 0 and verb.doc[j].lower_ == "so" and verb.doc[j - 1].text in (",", ";")
+    while j > 0 and (verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so" or verb.doc[j].lower_ in ("do", "n't", "not")):
+        j -= 1      # ", so carefully remove", ", but never snip", ", and don't press"
+    cue = verb.doc[j].lower_
+    if j < 1 or verb.doc[j - 1].text not in (",", ";") or cue not in ("so", "but", "and", "or"):
+        return False
+    # (", and" / ", or" only behind a statement: "wash the lid, and dry it" is the command's own list)
+    return cue in ("so", "but") or verb.head.tag_ in ("VBZ", "VBD", "MD") or any(
+        c.dep_ in ("nsubj", "nsubjpass", "expl") or c.tag_ == "MD" for c in verb.head.children)
 
 
 def run_on_command(verb: Token) -> bool:

@@ -79,6 +79,9 @@ class VerbFinder:
         """The root verb and the verbs coordinated with it ("take the cup and put it ...")."""
         seen: set[int] = set()
         queue = [(start, start_repaired)]
+        # "it keeps for a day and is great over ice, but never bring it back to a boil": a command
+        # behind a statement, however deep the parser hung the statement
+        queue += [(d, d.pos_ != "VERB") for d in start.subtree if d.i != start.i and S.consequence_command(d, self.lex)]
         while queue:
             tok, repaired = queue.pop(0)
             if tok.i in seen:
@@ -112,8 +115,9 @@ class VerbFinder:
                             or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
                             or (imperative and (S.leading_command(child) or S.run_on_command(child))):
                         queue.extend(self._verb_like(child, imperative and child.dep_ == "conj"))
-                    elif child.dep_ == "conj" and S.consequence_command(child):
-                        queue.append((child, False))    # "kernels can hurt your teeth, so remove them"
+                    elif S.consequence_command(child, self.lex):
+                        # "kernels can hurt your teeth, so remove them", "... works better, but keep it away"
+                        queue.append((child, child.pos_ != "VERB"))
                     elif child.dep_ == "advmod" and imperative:
                         queue.extend(self._verb_like(child)[1:] if child.pos_ == "VERB" else self._verb_like(child))
             if imperative:

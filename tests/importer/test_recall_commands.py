@@ -186,3 +186,17 @@ def test_peeling_off_a_wrapping_is_a_command_that_removes_it(importer):
     instructions, _ = importer.instructions("Lift the lamp out of the box and peel off the plastic wrap.")
     assert [(i.verb.lemma, i.action) for i in instructions] == [
         ("lift", "LiftingAnObject"), ("peel_off", "RemovingSomething")]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("A drop of oil on a rag works even better, but keep it away from the paint.", [("keep", False)]),
+    ("Tweezers help to lift the splinter out, but never squeeze the skin around it.", [("squeeze", True)]),
+    ("It hardens when cold, so warm it in the microwave for a few seconds.", [("warm", False)]),
+    ("The soup keeps in the fridge for a day and is fine to freeze, but never bring it back to a boil.",
+     [("bring", True)]),
+    ("The blade should lie almost flat against the skin, and don't press at all.", [("press", True)]),
+    # a statement's own coordination is no command
+    ("The dough rises slowly and doubles in size overnight.", []),
+])
+def test_a_command_behind_a_statement_and_but_so_or_and_is_read(parse, text, expected):
+    assert [(i.verb.lemma.split("_")[0], i.negated) for i in parse(text)] == expected
