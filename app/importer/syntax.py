@@ -758,7 +758,9 @@ _REASONS = frozenset({"because", "since", "as"})     # a clause that explains; i
 def command_in_clause(d: Token, command: Token, lex) -> bool:
     """``d`` is a base-form verb with an object and no subject, coordinated ("and") with a verb of
     a clause below ``command`` (a relative, adverbial or resulting-state clause)."""
-    if d.dep_ != "conj" or d.pos_ != "VERB" or not lex.is_base_verb(d.lower_) or d.head.i == command.i:
+    # ("turning it counterclockwise, and unscrew/JJ the stem": a base verb with an object, whatever its tag)
+    misread = d.pos_ in ("ADJ", "NOUN", "PROPN") and any(c.dep_ == "dobj" for c in d.children)
+    if d.dep_ != "conj" or not (d.pos_ == "VERB" or misread) or not lex.is_base_verb(d.lower_) or d.head.i == command.i:
         return False
     # ("let them dry and brush on/prep a coat of varnish": a particle read as a preposition)
     particle = d.i + 1 < len(d.doc) and d.doc[d.i + 1].dep_ == "prep" and d.doc[d.i + 1].head.i == d.i \
