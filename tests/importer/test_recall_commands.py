@@ -203,7 +203,7 @@ def test_a_command_behind_a_statement_and_but_so_or_and_is_read(parse, text, exp
 
 
 def test_a_base_verb_with_an_object_behind_a_participle_clause_is_the_next_command(importer):
-    """"..., turning it slowly, and unscrew/JJ the lid": the tagger's adjective takes an object."""
-    instructions, _ = importer.instructions("Loosen the screw with the driver, turning it slowly, and unscrew the lid by hand.")
+    """"..., turning it to the left, and unscrew/JJ the nozzle": the tagger's adjective takes an object."""
+    instructions, _ = importer.instructions("Loosen the collar with the pliers, turning it to the left, and unscrew the nozzle by hand.")
     assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in instructions] == [
-        ("loosen", ["screw"]), ("unscrew", ["lid"])]
+        ("loosen", ["collar"]), ("unscrew", ["nozzle"])]
