@@ -36,6 +36,8 @@ if TYPE_CHECKING:
     from app.importer.parse import _Instr
 
 PRONOUNS = frozenset({"it", "them"})
+ANIMATE_PRONOUNS = frozenset({"her", "him"})    # the pet or the person a how-to handles ("lower her into the basket")
+_ANIMATE = ("animal.n.01", "person.n.01")
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})     # "lift that out as well": a thing in view
 SUBSETS = frozenset({"any", "some", "all"})      # "throw away any that are torn": of the things in view
 # the words ``ObjectBuilder.is_pronoun`` reads as pronouns that name several things ("one": "each one")
@@ -145,6 +147,7 @@ class Resolver:
         wants = self.action_wants(b.lemma) if slot == "object" and not any(r.verbs for r in ruled) else ()
 
         filled = any(c.content and c.role == "landmark" for c in candidates)
+        animate = pronoun.lower_ in ANIMATE_PRONOUNS
 
         def score(c: Candidate) -> float:
             s = ROLE[c.role] - W_AGE * (0 if c.role == "topic" else c.age) + (W_LATER if c.role == "landmark" else 0.0)
@@ -161,6 +164,8 @@ class Resolver:
                     s -= W_AVOID
             if wants and any(self.misses(o, wants) for o in c.objs):
                 s -= W_ACTION
+            if animate and any(self.misses(o, _ANIMATE) for o in c.objs):
+                s -= W_WANT
             return s
 
         return max(candidates, key=score).objs     # max keeps the first (most recent) of equals

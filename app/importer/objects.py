@@ -10,7 +10,7 @@ from spacy.tokens import Token
 
 from app.importer import quantity as Q
 from app.importer import syntax as S
-from app.importer.coref import DEMONSTRATIVES, PRONOUNS, SUBSETS, Resolver, substitute_one
+from app.importer.coref import ANIMATE_PRONOUNS, DEMONSTRATIVES, PRONOUNS, SUBSETS, Resolver, substitute_one
 from app.importer.lexicon import Lexicon
 from app.importer.types import Obj, Prep, Word
 
@@ -33,6 +33,9 @@ class ObjectBuilder:
         cords and fasten each one", "throw away any that are torn", "halve any large ones")."""
         if tok.lower_ in PRONOUNS:
             return True
+        if tok.lower_ in ANIMATE_PRONOUNS:
+            # "lower her into the basket", "hold her/nsubj close" (an accusative), not "her/poss head"
+            return tok.dep_ in ("dobj", "pobj", "nsubj", "nsubjpass")
         if tok.dep_ not in ("dobj", "pobj"):
             return False
         if tok.lower_ == "one":

@@ -332,3 +332,11 @@ def test_what_the_title_acts_on_is_a_referent_when_the_things_named_lately_do_no
 def test_what_a_title_makes_is_no_referent_before_it_exists():
     assert _objects_per_step("Make a Paper Boat", ["Take a sheet of paper.", "Fold it in half."])[-1] == [
         ("fold", ["paper"])]
+
+
+def test_her_or_him_as_an_object_is_the_animal_in_view_and_her_as_a_possessive_is_no_object():
+    steps = ["Put a towel in the box and set the box on the floor.", "Pick your kitten up gently and lower her into the box.",
+             "Brush her coat until it shines."]
+    per_step = _objects_per_step("Take a Kitten to the Vet", steps)
+    assert per_step[1] == [("pick_up", ["kitten"]), ("lower", ["kitten"])]
+    assert per_step[2] == [("brush", ["coat"])]
