@@ -65,6 +65,9 @@ TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named 
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
 W_AVOID = 2.0       # ... or avoids a kind it is
 W_ACTION = 1.0      # the ontology's preference for the objects of the verb's action is missed
+W_ABSORBED = 1.5    # a seasoning just added: "add 2 teaspoons of sugar and heat it" heats the milk
+_ADDING = frozenset({"add", "sprinkle", "scatter", "stir", "mix", "whisk", "fold", "beat", "dust", "season"})
+_SEASONING = "flavorer.n.01"
 W_SIDE = 0.5        # a side of a thing ("brush the tops with egg; bake them"): the thing is meant more often
 _SIDES = frozenset({"top", "bottom", "side", "front", "back", "underside", "surface", "half", "outside", "inside",
                     "exterior", "interior"})
@@ -77,6 +80,7 @@ class Candidate:
     role: str                   # a key of ROLE
     age: int                    # instructions back
     content: bool = False       # stuff the step put into something
+    absorbed: bool = False      # a seasoning the step added to something
 
 
 @dataclass(frozen=True)
@@ -148,6 +152,9 @@ class Resolver:
 
         filled = any(c.content and c.role == "landmark" for c in candidates)
         animate = pronoun.lower_ in ANIMATE_PRONOUNS
+        # ("sprinkle salt over the surface and rub it in": what is worked in is the stuff)
+        rubbed_in = b.particle == "in" or b.lemma.endswith("_in") or any(
+            c.dep_ in ("prt", "advmod") and c.lower_ == "in" for c in b.verb.children)
 
         def score(c: Candidate) -> float:
             s = ROLE[c.role] - W_AGE * (0 if c.role == "topic" else c.age) + (W_LATER if c.role == "landmark" else 0.0)
@@ -166,6 +173,8 @@ class Resolver:
                 s -= W_ACTION
             if animate and any(self.misses(o, _ANIMATE) for o in c.objs):
                 s -= W_WANT
+            if c.absorbed and not rubbed_in and not any("content" in r.wants for r in ruled):
+                s -= W_ABSORBED
             return s
 
         return max(candidates, key=score).objs     # max keeps the first (most recent) of equals
@@ -205,7 +214,7 @@ class Resolver:
                         found.append(Candidate(m.objs, m.plural, "topic", TOPIC_AGE))
                 elif len(m.objs) > 1 or m.objs[0].noun.lemma not in seen:
                     seen.update(o.noun.lemma for o in m.objs if len(m.objs) == 1)
-                    found.append(Candidate(m.objs, m.plural, m.role, len(b.earlier) + 1 + m.age, m.content))
+                    found.append(Candidate(m.objs, m.plural, m.role, len(b.earlier) + 1 + m.age, m.content, m.absorbed))
         elif ante is not None and ante.noun.lemma not in seen:
             if ante.group:      # "Wash the apples and the pears. Dry them."
                 found.append(Candidate(ante.group, True, "object", len(b.earlier) + 1))
@@ -243,7 +252,7 @@ class Resolver:
             if len(group) > 1:
                 found.append(Candidate(group, True, "member" if removed else "object", age, all(map(stuff, group))))
             found += [Candidate((o,), self._plural(o, numbers, said), "member" if len(group) > 1 or removed else "object", age,
-                                stuff(o)) for o in group]
+                                stuff(o), self._seasoning_added(x, o, numbers)) for o in group]
         return found
 
     @staticmethod
@@ -268,7 +277,8 @@ class Resolver:
         """What a step's instructions (in reading order) named, for the pronouns of the next step,
         and what their "until" clauses bring about ("stir until a stiff dough forms. Knead it")."""
         clean = lambda o: replace(o, group=(), mentions=())     # noqa: E731
-        found = [Mention(tuple(map(clean, c.objs)), c.plural, c.role, c.age, c.content) for c in self._named_by(instrs)]
+        found = [Mention(tuple(map(clean, c.objs)), c.plural, c.role, c.age, c.content, c.absorbed)
+                 for c in self._named_by(instrs)]
         seen = {o.noun.lemma for m in found for o in m.objs}
         for x in instrs:
             for t, o in self.named(t for t in x.verb.subtree if t.dep_ in ("nsubj", "nsubjpass") and _until_clause(t.head)):
@@ -288,6 +298,14 @@ class Resolver:
         return [c for p in verb.subtree if p.dep_ == "prep" and p.lower_ == "until"
                 for o in p.children if o.dep_ == "pobj" and o.tag_ == "NNS" and self.lex.inflected_verb(o.lower_)
                 for c in o.children if c.dep_ == "compound" and c.i == o.i - 1]
+
+    def _seasoning_added(self, x: _Instr, obj: Obj, numbers: dict[str, bool | None]) -> bool:
+        """"add 2 teaspoons of sugar", "sprinkle the salt over it": a seasoning (WordNet's first food
+        sense of the word is a flavorer; not "the peppers", a vegetable) added to something."""
+        if x.lemma.split("_")[0] not in _ADDING or numbers.get(obj.noun.lemma) is True:
+            return False
+        food = next((s for s in self.lex.wn.synsets(obj.noun.lemma, "n") if s.lexname() == "noun.food"), None)
+        return food is not None and any(h.name() == _SEASONING for h in food.closure(lambda s: s.hypernyms()))
 
     def _abstract(self, lemma: str) -> bool:
         """WordNet's first two senses are acts, thoughts, times or states ("a decision", "a while")."""

@@ -51,13 +51,15 @@ class Quant:
 class Mention:
     """A thing a step named, as a pronoun of the next step may take it up: its number (None:
     unknown), its role (object, member of a group, landmark), how many instructions from the
-    step's end it was named, and whether it is stuff put into something."""
+    step's end it was named, whether it is stuff put into something, and whether it is a seasoning
+    added to something (it is part of that thing now)."""
 
     objs: tuple["Obj", ...]
     plural: bool | None
     role: str
     age: int
     content: bool = False
+    absorbed: bool = False
 
 
 @dataclass(frozen=True)

@@ -340,3 +340,14 @@ def test_her_or_him_as_an_object_is_the_animal_in_view_and_her_as_a_possessive_i
     per_step = _objects_per_step("Take a Kitten to the Vet", steps)
     assert per_step[1] == [("pick_up", ["kitten"]), ("lower", ["kitten"])]
     assert per_step[2] == [("brush", ["coat"])]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Pour the cream into a pan, add 2 teaspoons of sugar and warm it gently.", [("cream", True)]),
+    ("Put the sliced cabbage in a bowl, sprinkle a tablespoon of salt over it and leave it for an hour.",
+     [("cabbage", True)]),
+    # what is rubbed or worked in is the stuff itself
+    ("Sprinkle coarse salt over the board and rub it in with a lemon.", [("salt", True)]),
+])
+def test_a_seasoning_just_added_is_part_of_the_thing_it_went_into(parser, text, expected):
+    assert _referent(parser, text) == expected
