@@ -191,7 +191,8 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
             alt = list(built)
             alt_found = _parse_articled(parser, variant, "", delta + sent.start_char, alt, ante)
             if (len(alt) == len(trial) or len(trial) == len(built)) and \
-                    _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
+                    _grounding(alt[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical) \
+                    or _more_commands(trial[len(built):], alt[len(built):], parser.lex.physical, sent):
                 trial, found = alt, alt_found
     verb = initial_verb(sent, parser.lex)
     # (found: the command it opens with, or the one that command governs, "begin by washing ...")
@@ -307,6 +308,22 @@ def _arguments(b: _Instr, of: bool = True) -> list[str]:
 def _grounding(found: list[_Instr], physical) -> int:
     """How well a parse's commands are grounded: their objects and landmarks that are things."""
     return sum(1 for b in found for w in _arguments(b, of=False) if physical(w))
+
+
+def _more_commands(found: list[_Instr], alt: list[_Instr], physical, sent: Span) -> bool:
+    """The articled reading has every command of the first, read alike, and more that act on
+    things, each a word the first parse tagged as a verb too ("cover it with rubbing alcohol and
+    screw/VBD the lid on": the first parse missed the command; "stem/NN end down" is none)."""
+    verbs = {t.lower_ for t in sent if t.pos_ == "VERB"}
+    def key(b: _Instr) -> tuple:
+        return b.lemma, tuple(_arguments(b, of=False))
+
+    if not found or len(alt) <= len(found):
+        return False
+    mine = [key(b) for b in alt]
+    extra = [b for b in alt if key(b) not in [key(f) for f in found]]
+    return all(key(f) in mine for f in found) and bool(extra) and all(
+        b.verb.lower_ in verbs and any(physical(w) for w in _arguments(b, of=False)) for b in extra)
 
 
 def _accepted(found: list[_Instr], physical=None) -> bool:

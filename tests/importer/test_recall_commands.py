@@ -207,3 +207,12 @@ def test_a_base_verb_with_an_object_behind_a_participle_clause_is_the_next_comma
     instructions, _ = importer.instructions("Loosen the collar with the pliers, turning it to the left, and unscrew the nozzle by hand.")
     assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in instructions] == [
         ("loosen", ["collar"]), ("unscrew", ["nozzle"])]
+
+
+def test_a_command_only_the_articled_reading_finds_is_added_to_the_first_reading_s(importer):
+    """"cover it with rubbing alcohol and screw/VBD the lid on": the first parse hung "screw" on the
+    alcohol; the reading with the articles restored finds all three commands."""
+    instructions, _ = importer.instructions("Drop the bead into the jar, cover it with rubbing alcohol and screw the lid on.")
+    assert [i.verb.lemma for i in instructions] == ["drop", "cover", "screw"]
+    instructions, _ = importer.instructions("Set the mango upright on a cutting board, stem end down.")
+    assert [i.verb.lemma for i in instructions] == ["set"]
