@@ -431,7 +431,9 @@ def run_on_command(verb: Token) -> bool:
 def leading_command(verb: Token) -> bool:
     """ "Sweep the floor, then mop it": a base-form verb opening the sentence that the parser made an
     adverbial clause of the next one, with no subordinator ("if", "when", "to") of its own."""
-    return (verb.dep_ == "advcl" and verb.tag_ == "VB" and verb.i == verb.sent.start and verb.i < verb.head.i
+    # ("Screw/VBD the nuts back on, then tighten them": a past tag on a word spelled as its base form)
+    base = verb.tag_ == "VB" or verb.tag_ in ("VBD", "VBN") and verb.lower_ == verb.lemma_.lower()
+    return (verb.dep_ == "advcl" and base and verb.i == verb.sent.start and verb.i < verb.head.i
             and not any(c.dep_ in ("mark", "aux", "nsubj") for c in verb.children))
 
 

@@ -216,3 +216,10 @@ def test_a_command_only_the_articled_reading_finds_is_added_to_the_first_reading
     assert [i.verb.lemma for i in instructions] == ["drop", "cover", "screw"]
     instructions, _ = importer.instructions("Set the mango upright on a cutting board, stem end down.")
     assert [i.verb.lemma for i in instructions] == ["set"]
+
+
+def test_a_leading_command_the_tagger_read_as_a_past_is_a_command(importer):
+    """"Step 3: Screw/VBD the nuts back on by hand, then tighten them": spelled as its base form."""
+    instructions, _ = importer.instructions("Step 3: Screw the nuts back on by hand, then tighten them with the wrench.")
+    assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in instructions] == [
+        ("screw", ["nut"]), ("tighten", ["nut"])]
