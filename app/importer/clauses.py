@@ -393,6 +393,12 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
                 and any(c.dep_ == "dobj" for c in t.children):
             out.append(t)   # "... with the scouring pad and hose/VB/conj<pad the grate down": a command hung on a noun
             continue
+        if then and t.tag_ == "VB" and t.dep_ == "advcl" and t.head.i > t.i and any(
+                c.dep_ in ("nsubj", "nsubjpass") and c.i > t.i for c in t.head.children):
+            # "dry it with the cloth, then press/advcl<lifts a sticker on ..., it lifts the dust": the
+            # commands hung on the statement that closes the comma splice
+            out.append(t)
+            continue
         opening = next((w for w in sent if w.is_alpha), None)
         if doc[j + 1].text == "," and t.tag_ == "VB" and opening is not None and opening.pos_ != "VERB" \
                 and parser.lex.is_base_verb(opening.lower_) and t.is_ancestor(opening) \

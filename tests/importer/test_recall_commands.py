@@ -223,3 +223,11 @@ def test_a_leading_command_the_tagger_read_as_a_past_is_a_command(importer):
     instructions, _ = importer.instructions("Step 3: Screw the nuts back on by hand, then tighten them with the wrench.")
     assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in instructions] == [
         ("screw", ["nut"]), ("tighten", ["nut"])]
+
+
+def test_commands_hung_on_the_statement_that_closes_a_comma_splice_are_read(importer):
+    """"wipe ..., then press/advcl<picks ... and pull it off again, it picks up the dust"."""
+    instructions, _ = importer.instructions(
+        "wipe the lens with the cloth, then press a strip of tape on and pull it off again, it picks up the dust")
+    assert [i.verb.lemma.split("_")[0] for i in instructions] == ["wipe", "press", "pull"]
+    assert [o.noun.lemma for o in instructions[-1].objects] == ["tape"]
