@@ -46,6 +46,9 @@ class ObjectBuilder:
             return True     # "halve any very large ones": of the things in view
         if tok.tag_ != "DT":
             return False
+        if tok.lower_ == "both":
+            # "hold both in boiling water" (not "both of them", a part of what the pronoun names)
+            return not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
         if tok.lower_ in SUBSETS:
             return any(c.dep_ == "relcl" for c in tok.children)
         if tok.lower_ not in DEMONSTRATIVES or any(c.dep_ in ("prep", "acl") for c in tok.children) \

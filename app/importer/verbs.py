@@ -114,7 +114,8 @@ class VerbFinder:
                             or (child.dep_ == "conj" and (imperative or not narrated and S.comma_splice(child))) \
                             or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
                             or (imperative and (S.leading_command(child) or S.run_on_command(child))):
-                        queue.extend(self._verb_like(child, imperative and child.dep_ == "conj"))
+                        # (", then lay/VBD/dep them on a towel": a command's next clause, as a conjunct would be)
+                        queue.extend(self._verb_like(child, imperative and child.dep_ in ("conj", "dep", "parataxis")))
                     elif S.consequence_command(child, self.lex):
                         # "kernels can hurt your teeth, so remove them", "... works better, but keep it away"
                         queue.append((child, child.pos_ != "VERB"))

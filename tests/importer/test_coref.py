@@ -351,3 +351,8 @@ def test_her_or_him_as_an_object_is_the_animal_in_view_and_her_as_a_possessive_i
 ])
 def test_a_seasoning_just_added_is_part_of_the_thing_it_went_into(parser, text, expected):
     assert _referent(parser, text) == expected
+
+
+def test_both_standing_alone_names_the_two_things_in_view(parser):
+    text = "Rinse the brush and the comb, then soak both in warm soapy water for ten minutes."
+    assert _referent(parser, text) == [("brush", True), ("comb", True)]

@@ -231,3 +231,15 @@ def test_commands_hung_on_the_statement_that_closes_a_comma_splice_are_read(impo
         "wipe the lens with the cloth, then press a strip of tape on and pull it off again, it picks up the dust")
     assert [i.verb.lemma.split("_")[0] for i in instructions] == ["wipe", "press", "pull"]
     assert [o.noun.lemma for o in instructions[-1].objects] == ["tape"]
+
+
+def test_a_next_clause_behind_then_that_the_tagger_read_as_a_past_is_a_command(importer):
+    """", then lay/VBD/dep them on a towel": "lay" is the base form here, not the past of "lie"."""
+    instructions, _ = importer.instructions("Rinse the brushes in warm water, or soak them for a minute, then lay them on a towel to dry.")
+    assert [i.verb.lemma for i in instructions] == ["rinse", "soak", "lay"]
+
+
+def test_sterilizing_is_a_command_that_disinfects(importer):
+    """WordNet files "sterilize" under verbs of the body, which alone are no robot action."""
+    (ins,), _ = importer.instructions("Sterilize the tweezers.")
+    assert (ins.verb.lemma, ins.action) == ("sterilize", "Disinfecting")
