@@ -544,6 +544,11 @@ class SemanticParser:
             return False
         if p.lower_ == "with":
             return self.lex.chooses(b.lemma)
+        if p.lower_ == "around":
+            # "wash the skin around the splinter", "brush out the corners around the float": which
+            # skin; behind a verb of motion the thing goes around ("twist the fabric around your fingers")
+            senses = self.lex.wn.synsets(b.lemma.split("_")[0], "v")
+            return bool(senses) and senses[0].lexname() != "verb.motion"
         if p.lower_ not in ("in", "between", "on", "inside", "at"):
             return False
         pobj = next((c for c in p.children if c.dep_ == "pobj"), None)

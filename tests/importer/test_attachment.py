@@ -271,3 +271,14 @@ def test_a_goal_hung_on_the_stuff_of_the_last_listed_amount_is_the_action_s(pars
     place of a list."""
     whisk, _ = parse("Whisk the egg, the soft butter and the rest of the sugar into the milk, then beat in the flour.")
     assert _core(whisk) == ("whisk", ("egg", "butter", "sugar"), frozenset({("into", ("milk",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Wash the skin around the cut with soapy water.", ("wash", ("skin",), frozenset({("with", ("water",))}))),
+    ("Wipe the area around the handles with a damp cloth.", ("wipe", ("area",), frozenset({("with", ("cloth",))}))),
+    # behind a verb of motion the thing goes around
+    ("Twist the wire around the post.", ("twist", ("wire",), frozenset({("around", ("post",))}))),
+])
+def test_around_right_behind_the_object_says_which_one_unless_the_verb_moves_it(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
