@@ -588,6 +588,11 @@ class SemanticParser:
     def add_prep(self, b: _Instr, p: Token, ante: Obj | None) -> None:
         if S.absolute_with(p) or p.lower_ == "from" and S.bare_range(p, self.lex) is not None:
             return      # "with the skin side down", "with the lid on"; "from top to bottom": a manner
+        measured = S.dimension_measure(p)
+        if measured is not None:
+            b.quantities += Q.measure(measured)     # "refill it to a depth of 2 inches (5 cm)": how deep
+            b.quantity_tokens.add(measured.i)
+            return
         word, landmarks, kind = S.prep_parts(p, self.lex)
         landmarks = [lm for lm in S.outside(landmarks, b.skip) if not S.bare_adverb(p, lm, self.lex)]
         if word == "to" and landmarks and all(S.infinitive_taken_for_landmark(lm, self.lex) for lm in landmarks):

@@ -12,6 +12,7 @@ from app.importer.lexicon import DIRECTIONS, PHYSICAL, Lexicon
 
 PAREN = re.compile(r"\(([^()]*)\)")
 _DIMENSIONS = frozenset({"deep", "thick", "long", "wide", "high", "tall", "apart"})    # "2 inches deep"
+_DIMENSION_NOUNS = frozenset({"depth", "height", "thickness", "width", "length"})    # "to a depth of 3 inches"
 _AMOUNT_GOES_ON = re.compile(r"(?:of|" + "|".join(sorted(_DIMENSIONS)) + r")\b")
 # ", stems down", ", skin side down": how the thing lies, an absolute phrase the small model reads
 # as a clause with its own verb ("stems/VBZ"); cut like an aside (and no command of its own)
@@ -129,6 +130,15 @@ def target_measure(tok: Token) -> bool:
     unit = Q.unit_of(tok)
     return unit is not None and unit.kind == "amount" and any(c.dep_ == "nummod" for c in tok.children) \
         and any(c.lower_ == "to" and c.i < tok.i for c in tok.subtree)
+
+
+def dimension_measure(p: Token) -> Token | None:
+    """"to a depth of about 3 inches (7-8 cm)": the measure a phrase of a dimension gives (no place)."""
+    lm = next((c for c in p.children if c.dep_ == "pobj"), None)
+    if p.lower_ != "to" or lm is None or lm.lemma_.lower() not in _DIMENSION_NOUNS:
+        return None
+    of = next((c for c in lm.children if c.dep_ == "prep" and c.lower_ == "of"), None)
+    return next((c for c in of.children if c.dep_ == "pobj"), None) if of is not None else None
 
 
 def dimension(tok: Token) -> bool:

@@ -282,3 +282,9 @@ def test_a_goal_hung_on_the_stuff_of_the_last_listed_amount_is_the_action_s(pars
 def test_around_right_behind_the_object_says_which_one_unless_the_verb_moves_it(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_to_a_depth_of_a_measure_is_an_amount_not_a_place(parse):
+    (ins,) = parse("Fill the tray with water to a depth of about 2 inches (5 cm).")
+    assert _core(ins) == ("fill", ("tray",), frozenset({("with", ("water",))}))
+    assert {(q.value, q.unit) for q in ins.quantities} == {(2, "inch"), (5, "centimeter")}
