@@ -240,6 +240,8 @@ class SemanticParser:
                 if tok.lower_ in phrase_words()["quantifiers"] and not any(c.dep_ == "prep" for c in tok.children):
                     continue        # "don't sand off too much": how much, no thing
                 for obj, qtoks in self.objects.build_all(tok, b, ante):
+                    if b.objects and not obj.coref and obj.noun.lemma in phrase_words()["extents"]:
+                        continue    # "loosen the bolt a few turns": how far, no second thing
                     b.objects.append(obj)
                     b.quantity_tokens |= qtoks
                     if obj.quantity is not None:

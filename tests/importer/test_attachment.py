@@ -288,3 +288,11 @@ def test_to_a_depth_of_a_measure_is_an_amount_not_a_place(parse):
     (ins,) = parse("Fill the tray with water to a depth of about 2 inches (5 cm).")
     assert _core(ins) == ("fill", ("tray",), frozenset({("with", ("water",))}))
     assert {(q.value, q.unit) for q in ins.quantities} == {(2, "inch"), (5, "centimeter")}
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Loosen the seat bolt a few turns with the wrench.", ("loosen", ("bolt",), frozenset({("with", ("wrench",))}))),
+])
+def test_how_far_an_action_goes_behind_its_object_is_no_second_object(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
