@@ -48,7 +48,8 @@ def read_words(path: Path) -> frozenset[str]:
 
 @functools.lru_cache(maxsize=1)
 def phrase_words() -> dict[str, frozenset[str]]:
-    """The word lists of ``data/phrase_words.txt`` by kind (bare_idioms, manner, levels, quantifiers, extents)."""
+    """The word lists of ``data/phrase_words.txt`` by kind (bare_idioms, manner, levels, quantifiers,
+    extents, conditions)."""
     found: dict[str, set[str]] = {}
     for line in (_DATA / "phrase_words.txt").read_text(encoding="utf-8").splitlines():
         line = line.split("#", 1)[0]
@@ -452,6 +453,8 @@ class Lexicon:
         if prep in ("in", "at") and (names[0] == "noun.shape" or lemma in phrase_words()["manner"]) \
                 and not any(c.dep_ == "poss" for c in landmark.children):
             return True     # "in rows", "in a circle", "at an angle", "in a thin stream": an arrangement, a manner
+        if prep == "in" and lemma in phrase_words()["conditions"]:
+            return True     # "more often in hot weather": when, not where
         if prep in ("in", "before", "after"):     # "in the evening", "before dinner" (but "in the pot")
             # ... and "in a circular motion": a way of acting, nothing physical
             # (not "in thirds": a result, a quantity first)

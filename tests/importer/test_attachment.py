@@ -296,3 +296,8 @@ def test_to_a_depth_of_a_measure_is_an_amount_not_a_place(parse):
 def test_how_far_an_action_goes_behind_its_object_is_no_second_object(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_in_hot_weather_says_when_not_where(parse):
+    (ins,) = parse("Mist the leaves every morning in dry weather.")
+    assert _core(ins) == ("mist", ("leaf",), frozenset())
