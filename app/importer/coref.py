@@ -239,6 +239,9 @@ class Resolver:
             for word, objs in reversed(x.preps):
                 filling = word == "with" and x.lemma in FILLING     # "fill the pot with water": the water is in it
                 role = "object" if removed and word in _REMOVING else "landmark"
+                if len(objs) > 1 and word not in ("with", "of"):
+                    # "run a cloth over the tables, the dresser and the headboard, then dry them": all of them
+                    found.append(Candidate(tuple(objs), True, role, age, filling))
                 found += [Candidate((o,), self._plural(o, numbers, said), role, age, filling) for o in reversed(objs)]
             into = any(w in _CONTAINING for w, objs in x.preps if objs)
             # (what is spread, poured or sprinkled over a thing is on it now, stuff or not: butter)

@@ -356,3 +356,8 @@ def test_a_seasoning_just_added_is_part_of_the_thing_it_went_into(parser, text, 
 def test_both_standing_alone_names_the_two_things_in_view(parser):
     text = "Rinse the brush and the comb, then soak both in warm soapy water for ten minutes."
     assert _referent(parser, text) == [("brush", True), ("comb", True)]
+
+
+def test_them_after_a_listed_landmark_names_the_whole_list(parser):
+    text = "Wipe a damp sponge over the shelves, the cabinet and the door, then dry them with a towel."
+    assert _referent(parser, text) == [("shelf", True), ("cabinet", True), ("door", True)]
