@@ -191,6 +191,8 @@ class SemanticParser:
                       if g.dep_ == "conj" and g.pos_ == "ADP" and any(x.dep_ in ("prep", "pobj") for x in g.children)]
         lemma, dobjs, small, taken = self._object_tokens(verb, lemma, bool(particles), prep_toks, forced_object)
         dobjs = [d for d in dobjs if all(d.i != g.i for _, g in landed)]
+        rest = S.listed_as_subject(verb, dobjs)
+        dobjs += [rest] if rest is not None else []     # "put the cabbage, the carrots and the onion in ..."
         # "spread mulch 2 inches/dobj (5 cm) deep around/prep<inches the base": a measure behind the
         # object says how deep, an amount; its phrases are the verb's
         measures = [d for d in dobjs[1:] if S.dimension(d) or S.target_measure(d)]

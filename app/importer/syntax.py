@@ -466,6 +466,19 @@ def comma_before(subject: Token, verb: Token) -> bool:
         or subject.left_edge.i > verb.sent.start and verb.doc[subject.left_edge.i - 1].text == ","
 
 
+def listed_as_subject(verb: Token, dobjs: list[Token]) -> Token | None:
+    """"Put the cabbage, the carrots/nsubj<sprinkle and the onion in the bowl, sprinkle ...": the
+    rest of the object list, which the parser made the subject of the command behind it."""
+    if verb.dep_ != "advcl" or verb.head.i < verb.i or not dobjs:
+        return None
+    last = max(d.right_edge.i for d in dobjs)
+    if last + 2 >= len(verb.doc) or verb.doc[last + 1].text != ",":
+        return None
+    subject = next((c for c in verb.head.children if c.dep_ == "nsubj" and c.left_edge.i == last + 2
+                    and c.pos_ in ("NOUN", "PROPN")), None)
+    return subject if subject is not None and comma_before(subject, verb.head) else None
+
+
 def inside_clause(tok: Token, verb: Token) -> bool:
     """True when ``tok`` sits in a clause of its own under ``verb`` (not the verb's own phrase)."""
     t = tok

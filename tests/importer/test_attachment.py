@@ -301,3 +301,9 @@ def test_how_far_an_action_goes_behind_its_object_is_no_second_object(parse, tex
 def test_in_hot_weather_says_when_not_where(parse):
     (ins,) = parse("Mist the leaves every morning in dry weather.")
     assert _core(ins) == ("mist", ("leaf",), frozenset())
+
+
+def test_the_rest_of_an_object_list_the_parser_made_the_next_command_s_subject_is_the_object(parse):
+    """"Put the cabbage, the carrots/nsubj<sprinkle and the onion in the bowl, sprinkle ...": the list goes on."""
+    put = parse("Put the beans, the peppers and the onion in a large bowl, pour the dressing over them and toss them.")[0]
+    assert _core(put) == ("put", ("bean", "pepper", "onion"), frozenset({("in", ("bowl",))}))
