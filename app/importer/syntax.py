@@ -252,13 +252,17 @@ def coordinated(tok: Token, stop: frozenset[int] | set[int] = frozenset()) -> li
         if t.i in skip:
             continue
         out.append(t)
+        listed = [c for c in t.children if c.dep_ == "appos" and c.pos_ == "NOUN" and c.i > t.i
+                  and c.doc[c.left_edge.i - 1].text == "," and not landmark_list_tail(c, t.head)]
+        # ("the yolk, the mustard/appos, half/appos of the juice and a pinch/conj of salt": every
+        # apposition of a list that goes on to its conjunct is an item)
+        a_list = any(_amount_item(c) or any(g.dep_ == "conj" and g.pos_ == "NOUN" for g in c.children) for c in listed)
         for c in t.children:
             if c.dep_ == "conj" and (c.pos_ not in ("VERB", "AUX", "CCONJ", "PUNCT", "SCONJ", "X", "NUM")
                                      or plural_conjunct(t, c)):
                 stack.append(c)
-            elif c.dep_ == "appos" and c.pos_ == "NOUN" and c.i > t.i and c.doc[c.left_edge.i - 1].text == "," \
-                    and (_amount_item(c) or any(g.dep_ == "conj" and g.pos_ == "NOUN" for g in c.children)) \
-                    and not landmark_list_tail(c, t.head):
+            elif c in listed and (_amount_item(c) or any(g.dep_ == "conj" and g.pos_ == "NOUN" for g in c.children)
+                                  or a_list and len(listed) > 1):
                 # ("the seat, the lid/appos and the base/conj": a list, not an apposition)
                 stack.append(c)     # "2 cups of water, 1/4 cup/appos of vinegar and ...": a list of amounts
             elif c.dep_ in ("nmod", "compound") and c.i < t.i and any(g.dep_ == "cc" for g in c.children) \

@@ -307,3 +307,9 @@ def test_the_rest_of_an_object_list_the_parser_made_the_next_command_s_subject_i
     """"Put the cabbage, the carrots/nsubj<sprinkle and the onion in the bowl, sprinkle ...": the list goes on."""
     put = parse("Put the beans, the peppers and the onion in a large bowl, pour the dressing over them and toss them.")[0]
     assert _core(put) == ("put", ("bean", "pepper", "onion"), frozenset({("in", ("bowl",))}))
+
+
+def test_every_apposition_of_a_list_that_goes_on_to_its_conjunct_is_an_item(parse):
+    """"the yolk, the mustard/appos, half/appos of the juice and a pinch/conj of salt"."""
+    put = parse("Put the yolk, the garlic, half of the vinegar and a pinch of salt in the bowl and whisk them together.")[0]
+    assert _core(put) == ("put", ("yolk", "garlic", "vinegar", "salt"), frozenset({("in", ("bowl",))}))
