@@ -339,6 +339,13 @@ class SemanticParser:
             listed = {t.i for d in dobjs for t in S.coordinated(d)}
             dobjs += [c for c in verb.children if c.dep_ == "npadvmod" and c.i > dobjs[0].i and c.i < cut
                       and S.amount_item(c) and c.doc[c.left_edge.i - 1].text == "," and c.i not in listed]
+        # "put the flour, the sugar/npadvmod, half/appos of the butter and ...": a list item behind the
+        # object's comma that the parser hung on the verb, with the rest of the list below it
+        if dobjs:
+            end = max(d.right_edge.i for d in dobjs)
+            dobjs += [c for c in verb.children if c.dep_ == "npadvmod" and c.pos_ == "NOUN" and c.i < cut
+                      and c.left_edge.i == end + 2 and c.doc[end + 1].text == "," and Q.duration(c) is None
+                      and Q.unit_of(c) is None and any(g.dep_ in ("appos", "conj") and g.pos_ == "NOUN" for g in c.children)]
         # "turn jeans and printed/VBN/conj T-shirts/dobj inside out": a participle behind "and" is the
         # next object's adjective, no verb (an imperative is no participle)
         if dobjs:

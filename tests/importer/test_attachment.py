@@ -313,3 +313,9 @@ def test_every_apposition_of_a_list_that_goes_on_to_its_conjunct_is_an_item(pars
     """"the yolk, the mustard/appos, half/appos of the juice and a pinch/conj of salt"."""
     put = parse("Put the yolk, the garlic, half of the vinegar and a pinch of salt in the bowl and whisk them together.")[0]
     assert _core(put) == ("put", ("yolk", "garlic", "vinegar", "salt"), frozenset({("in", ("bowl",))}))
+
+
+def test_a_list_item_behind_the_object_s_comma_hung_on_the_verb_is_an_object(parse):
+    """"put the flour, the sugar/npadvmod<put, half/appos of the butter and ...": the list goes on."""
+    (put,) = parse("Put the flour, the sugar, half of the butter and a pinch of salt in a bowl.")
+    assert _core(put) == ("put", ("flour", "sugar", "butter", "salt"), frozenset({("in", ("bowl",))}))
