@@ -366,7 +366,9 @@ class SemanticParser:
                 measured = any(Q.unit_of(c) or Q.glued(c) for c in pobjs)
                 amount = measured or any(Q.count_of(c) for c in pobjs)
                 # "stir in the cheese", "stir in a little more sugar", not "soak in water"
-                stuff = bool(pobjs) and all(self.lex.edible_or_stuff(c.lemma_.lower(), c.lower_) and any(
+                # (a food in WordNet's first three senses: "the onion" is a plant twice first)
+                stuff = bool(pobjs) and all((self.lex.edible_or_stuff(c.lemma_.lower(), c.lower_) or "noun.food" in self.lex.lexnames(
+                    self.lex.noun_lemma(c.lemma_.lower(), c.lower_))) and any(
                     d.lower_ in _SOME_STUFF for d in c.subtree if d.i < c.i) for c in pobjs)
                 # "brush on a coat of varnish": an amount of stuff right behind is what goes on
                 coat = p.lower_ == "on" and p.i == verb.i + 1 and bool(pobjs) and all(S.content(c).i != c.i for c in pobjs)

@@ -463,7 +463,9 @@ def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""
     end = subject.right_edge.i - (subject.right_edge.text == ",")    # (the comma may hang on the subject)
-    if not (subject.i < verb.i and verb.doc[end + 1].text == "," and end + 2 == verb.i):
+    # (", then pour ...": "then" may stand between the comma and the verb)
+    gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ == "then" else 2
+    if not (subject.i < verb.i and verb.doc[end + 1].text == "," and end + gap == verb.i):
         return False
     # ("Tip in the lentils, the tomatoes/nsubj and the stock, bring ...": the rest of a list of things)
     return any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \

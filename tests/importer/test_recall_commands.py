@@ -243,3 +243,18 @@ def test_sterilizing_is_a_command_that_disinfects(importer):
     """WordNet files "sterilize" under verbs of the body, which alone are no robot action."""
     (ins,), _ = importer.instructions("Sterilize the tweezers.")
     assert (ins.verb.lemma, ins.action) == ("sterilize", "Disinfecting")
+
+
+def test_a_list_behind_stir_in_that_the_parser_made_the_subject_of_the_next_command_is_stirred_in(importer):
+    """"Stir in the garlic, the chili powder/nsubj<pour, the oregano and ..., then pour in ...": "then" between
+    the list's comma and the next verb keeps that verb a command, and the list is what is stirred in."""
+    stir, pour = importer.instructions(
+        "Stir in the garlic, the chili powder, the oregano and 1 teaspoon of salt, then pour in 1 cup (240 ml) of stock.")[0]
+    assert (stir.verb.lemma, [o.noun.lemma for o in stir.objects]) == ("stir", ["garlic", "chili_powder", "oregano", "salt"])
+    assert (pour.verb.lemma, [o.noun.lemma for o in pour.objects]) == ("pour", ["stock"])
+
+
+def test_a_food_whose_first_senses_are_plants_is_what_is_stirred_in(importer):
+    """"Stir in the onion": WordNet's first two senses of "onion" are plants, its third the food."""
+    stir, _ = importer.instructions("Stir in the onion and cook it for 5 minutes.")[0]
+    assert (stir.verb.lemma, [o.noun.lemma for o in stir.objects], stir.preps) == ("stir", ["onion"], ())
