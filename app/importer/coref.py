@@ -253,7 +253,8 @@ class Resolver:
                 self._stuff(o) or bool(_SOME & set(o.adjectives)) or x.lemma in _POURING)
             group = tuple(x.objects)
             if len(group) > 1:
-                found.append(Candidate(group, True, "member" if removed else "object", age, all(map(stuff, group))))
+                found.append(Candidate(group, True, "member" if removed else "object", age, all(map(stuff, group)),
+                                       all(self._seasoning_added(x, o, numbers) for o in group)))
             found += [Candidate((o,), self._plural(o, numbers, said), "member" if len(group) > 1 or removed else "object", age,
                                 stuff(o), self._seasoning_added(x, o, numbers)) for o in group]
         return found

@@ -346,6 +346,9 @@ def test_her_or_him_as_an_object_is_the_animal_in_view_and_her_as_a_possessive_i
     ("Pour the cream into a pan, add 2 teaspoons of sugar and warm it gently.", [("cream", True)]),
     ("Put the sliced cabbage in a bowl, sprinkle a tablespoon of salt over it and leave it for an hour.",
      [("cabbage", True)]),
+    # a list of seasonings is no referent either
+    ("Lay the chops in the pan, sprinkle the paprika and a pinch of salt over them and fry them for 3 minutes.",
+     [("chop", True)]),
     # what is rubbed or worked in is the stuff itself
     ("Sprinkle coarse salt over the board and rub it in with a lemon.", [("salt", True)]),
 ])
