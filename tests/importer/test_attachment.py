@@ -319,3 +319,10 @@ def test_a_list_item_behind_the_object_s_comma_hung_on_the_verb_is_an_object(par
     """"put the flour, the sugar/npadvmod<put, half/appos of the butter and ...": the list goes on."""
     (put,) = parse("Put the flour, the sugar, half of the butter and a pinch of salt in a bowl.")
     assert _core(put) == ("put", ("flour", "sugar", "butter", "salt"), frozenset({("in", ("bowl",))}))
+
+
+def test_a_bar_of_soap_is_the_soap_and_the_bar_alone_is_a_bar(parse):
+    (rub,) = parse("Rub a bar of dry soap over the zipper.")
+    assert _core(rub) == ("rub", ("soap",), frozenset({("over", ("zipper",))}))
+    (put,) = parse("Put the bar on the shelf.")
+    assert _core(put)[1] == ("bar",)
