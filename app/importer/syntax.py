@@ -518,6 +518,9 @@ def share_objects(instructions: list) -> None:
         if not a.objects and not a.preps and b.objects and b.verb.head.i == a.verb.i and b.verb.dep_ == "conj" \
                 and all(t.pos_ in ("CCONJ", "PUNCT") for t in between) and not _more_of(b.verb):
             a.objects = [replace(o, quantity=None) for o in b.objects]
+            if [t.lower_ for t in between] == ["or"]:
+                # "tear or slice the flesh into strips": two ways of one action share its phrases
+                a.preps = [(w, list(objs)) for w, objs in b.preps]
 
 
 def _more_of(verb: Token) -> bool:
@@ -728,6 +731,9 @@ _WHERE_VERBS = frozenset({"be", "sit", "lie", "stand", "belong", "stay", "remain
                           "stick", "cling", "adhere", "rest", "collect", "gather"})   # ("that sticks to the pan": where it is)
 
 
+_LIFTED_GOALS = {"over", "across", "under", "around"}
+
+
 def goal_in_object_clause(verb: Token, dobjs: list[Token]) -> Token | None:
     """"Put any toys your child has outgrown in a box", "carry the cups that don't belong in the room
     back to the kitchen": the goal of a placing verb that the parser hung in a relative clause of its
@@ -741,7 +747,8 @@ def goal_in_object_clause(verb: Token, dobjs: list[Token]) -> Token | None:
                 and any(g.dep_ == "nsubj" and g.tag_ == "WDT" for g in c.children)]    # "... that still smells/advcl"
     for clause in clauses:
         # ("furniture that stands in front of the baseboards away/advmod from the wall": away from it)
-        goals = [t for t in clause.subtree if t.dep_ == "prep" and (t.lower_ in GOAL_PREPS or t.lower_ == "from"
+        # ("lay the leaf you saved over the strips": a placing verb's "over", "across", "under", "around" too)
+        goals = [t for t in clause.subtree if t.dep_ == "prep" and (t.lower_ in GOAL_PREPS | _LIFTED_GOALS or t.lower_ == "from"
                                                                     and t.head.lower_ == "away" and t.head.dep_ == "advmod")
                  and t.i > clause.i and any(g.dep_ == "pobj" for g in t.children) and not inside_clause(t, clause)]
         if goals and (len(goals) > 1 or clause.lemma_ not in _WHERE_VERBS or any(

@@ -326,3 +326,16 @@ def test_a_bar_of_soap_is_the_soap_and_the_bar_alone_is_a_bar(parse):
     assert _core(rub) == ("rub", ("soap",), frozenset({("over", ("zipper",))}))
     (put,) = parse("Put the bar on the shelf.")
     assert _core(put)[1] == ("bar",)
+
+
+def test_two_ways_of_one_action_joined_by_or_share_its_phrases_and_a_sequence_does_not(parse):
+    tear, cut = parse("Tear or cut the bread into small cubes.")
+    assert [_core(tear), _core(cut)] == [("tear", ("bread",), frozenset({("into", ("cube",))})),
+                                         ("cut", ("bread",), frozenset({("into", ("cube",))}))]
+    peel, _ = parse("Peel and slice the carrots into rounds.")
+    assert _core(peel) == ("peel", ("carrot",), frozenset())
+
+
+def test_a_placing_verb_s_goal_over_a_thing_hung_in_its_object_s_relative_clause_is_its_goal(parse):
+    lay = parse("Lay the cloth you washed over the rail, then hang the towel next to it.")[0]
+    assert _core(lay) == ("lay", ("cloth",), frozenset({("over", ("rail",))}))
