@@ -400,9 +400,11 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
             out.append(t)
             continue
         opening = next((w for w in sent if w.is_alpha), None)
-        if doc[j + 1].text == "," and t.tag_ == "VB" and opening is not None and opening.pos_ != "VERB" \
+        # ("quarter/NN/npadvmod<cut the cabbage, cut/VBD out the core": a base form tagged as a past)
+        base = t.tag_ == "VB" or t.tag_ in ("VBD", "VBN") and t.lower_ == t.lemma_.lower()
+        if doc[j + 1].text == "," and base and opening is not None and opening.pos_ != "VERB" \
                 and parser.lex.is_base_verb(opening.lower_) and t.is_ancestor(opening) \
-                and (then or opening.dep_ in ("advcl", "dep") and opening.head.i == t.i):
+                and (then or opening.dep_ in ("advcl", "dep", "npadvmod") and opening.head.i == t.i):
             # ("Tip/NN/advcl<bring in the lentils, the tomatoes and the stock, bring everything to a boil")
             out.append(t)   # "Tug/NNP the blade/nsubj<lower gently, then lower the arm": the first command missed
             continue

@@ -258,3 +258,10 @@ def test_a_food_whose_first_senses_are_plants_is_what_is_stirred_in(importer):
     """"Stir in the onion": WordNet's first two senses of "onion" are plants, its third the food."""
     stir, _ = importer.instructions("Stir in the onion and cook it for 5 minutes.")[0]
     assert (stir.verb.lemma, [o.noun.lemma for o in stir.objects], stir.preps) == ("stir", ["onion"], ())
+
+
+def test_an_opening_command_before_a_comma_and_a_next_command_tagged_as_a_past_is_read(importer):
+    """"Quarter/NN/npadvmod<cut the onion, cut/VBD out the root and slice ...": both are commands."""
+    instructions, _ = importer.instructions("Quarter the onion, cut out the root and slice the rest into thin strips.")
+    assert [i.verb.lemma for i in instructions] == ["quarter", "cut_out", "slice"]
+    assert [o.noun.lemma for o in instructions[0].objects] == ["onion"]
