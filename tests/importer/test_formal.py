@@ -139,3 +139,16 @@ def test_objects_and_complements_refine_the_action(importer, text, concept):
 def test_the_action_concept_of_household_commands(importer, text, concept):
     (action,) = _one(importer, text).actions
     assert action.concept == concept
+
+
+@pytest.mark.parametrize("text, action", [
+    ("Melt the wax in a double boiler.", "Melting"),             # no food: the state of matter changes
+    ("Melt the butter in a small pan.", "MeltingFood"),
+    ("Melt the cubes over low heat.", "MeltingFood"),            # pieces of food are food
+    ("Heat the wax slowly.", "HeatingProcess"),
+    ("Warm the milk in a saucepan.", "HeatingFood"),
+    ("Warm a portion in the microwave.", "HeatingFood"),
+])
+def test_heating_or_melting_is_food_preparation_only_for_food(importer, text, action):
+    (ins,), _ = importer.instructions(text)
+    assert ins.action == action

@@ -717,10 +717,11 @@ refinements:
   - {from: [Cleaning, Washing], exact: true, to: WashingDishes, object_is_a: [Tableware, EatingVessel, SilverwarePiece, CookingVessel]}
   # a verb of cooling, freezing, melting or heating whose object is a food names the food-preparing action
   # (seeds cooled after toasting are food too)
-  - {from: [CoolingProcess], exact: true, to: CoolingFood, object_is_a: [FoodOrDrinkOrIngredient, Seed-PlantPart]}
-  - {from: [Freezing], exact: true, to: FreezingFood, object_is_a: [FoodOrDrinkOrIngredient]}
-  - {from: [Melting], exact: true, to: MeltingFood, object_is_a: [FoodOrDrinkOrIngredient]}
-  - {from: [HeatingProcess], exact: true, to: HeatingFood, object_is_a: [FoodOrDrinkOrIngredient]}
+  # (and so is a piece of it: "melt the cubes"; a portion warmed is a helping, but wax flakes melt as wax)
+  - {from: [CoolingProcess], exact: true, to: CoolingFood, object_is_a: [FoodOrDrinkOrIngredient, Seed-PlantPart, PieceOfFood]}
+  - {from: [Freezing], exact: true, to: FreezingFood, object_is_a: [FoodOrDrinkOrIngredient, PieceOfFood]}
+  - {from: [Melting], exact: true, to: MeltingFood, object_is_a: [FoodOrDrinkOrIngredient, PieceOfFood]}
+  - {from: [HeatingProcess], exact: true, to: HeatingFood, object_is_a: [FoodOrDrinkOrIngredient, PieceOfFood, Portion]}
   # heating an oven or a grill (no food) is getting it hot for what is cooked on it
   - {from: [HeatingFood, HeatingProcess], exact: true, to: PreheatOven, object_is_a: [Oven]}
   - {from: [HeatingFood, HeatingProcess], exact: true, to: Preheating, object_is_a: [HeatingDevice]}
