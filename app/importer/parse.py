@@ -154,7 +154,10 @@ class SemanticParser:
                      and not any(S.absolute_with(w) for w in verb.children if w.dep_ == "prep" and w.i < c.i)
                      or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
                          and self.lex.phrasal(f"{lemma}_{c.lower_}"))    # "turn the grill on"
-                     or c.dep_ == "dobj" and S.noun_before_particle(c, self.lex) is not None]
+                     or c.dep_ == "dobj" and S.noun_before_particle(c, self.lex) is not None
+                     # ("leave the candle alone/oprd": the parser's resulting state is the particle)
+                     or c.dep_ in ("oprd", "acomp") and c.lower_ in S.PARTICLE_ADVERBS and S.after_verb_or_object(verb, c)
+                     and self.lex.phrasal(f"{lemma}_{c.lower_}")]
         # "put the screen back/advmod<first first": a particle the parser hung on the adverb behind it
         particles += [g for c in verb.children if c.dep_ == "advmod" and c.lower_ not in S.PARTICLE_ADVERBS
                       for g in c.children if g.dep_ == "advmod" and g.i == c.i - 1 and g.lower_ in S.PARTICLE_ADVERBS

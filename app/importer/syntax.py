@@ -28,7 +28,8 @@ LOCATIVE_PREPS = {"in", "inside", "on", "under", "beneath", "near", "behind", "a
 STATIC_PREPS = {"under", "beneath", "below", "underneath", "behind", "inside", "beside", "near", "next", "above"}
 SPATIAL_PREPS = GOAL_PREPS | LOCATIVE_PREPS | NEXT_HEADS | {"into", "onto", "over", "above", "below", "beside", "from",
                                                           "off", "out", "outside", "underneath", "between", "across"}
-PARTICLE_ADVERBS = {"back", "away", "aside", "apart", "out", "up", "down", "over", "off", "in", "on"}   # "turn it back on", "take it apart"
+PARTICLE_ADVERBS = {"back", "away", "aside", "apart", "out", "up", "down", "over", "off", "in", "on", "alone"}
+# ("turn it back on", "take it apart", "leave the brim alone")
 # "with the skin side down", "with the lid on": a state of the thing named, no instrument or partner
 ABSOLUTE_STATES = {"down", "up", "open", "closed", "shut", "off", "on", "facing", "out", "inside"}
 STUFF_PREPS = SPATIAL_PREPS | {"with"}     # phrases a measured or contained stuff hands to its action

@@ -884,3 +884,8 @@ def test_a_locative_behind_an_amount_landmark_is_the_action_s(parse):
     that "around" behind a goal's landmark describes it: "into the loop around your neck")."""
     (ins,) = parse("Fold each tortilla in half around the filling.")
     assert _core(ins) == ("fold", ("tortilla",), frozenset({("in", ("half",)), ("around", ("filling",))}))
+
+
+@pytest.mark.parametrize("text", ["Leave the dough alone for an hour.", "Brush the crown, but leave the brim alone."])
+def test_leaving_a_thing_alone_is_the_phrasal_verb(parse, text):
+    assert parse(text)[-1].verb.lemma == "leave_alone"
