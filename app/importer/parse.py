@@ -346,7 +346,8 @@ class SemanticParser:
         # object's comma that the parser hung on the verb, with the rest of the list below it
         if dobjs:
             end = max(d.right_edge.i for d in dobjs)
-            dobjs += [c for c in verb.children if c.dep_ == "npadvmod" and c.pos_ == "NOUN" and c.i < cut
+            listed = {t.i for d in dobjs for t in S.coordinated(d)}     # (a list already split at its commas)
+            dobjs += [c for c in verb.children if c.dep_ == "npadvmod" and c.pos_ == "NOUN" and c.i < cut and c.i not in listed
                       and c.left_edge.i == end + 2 and c.doc[end + 1].text == "," and Q.duration(c) is None
                       and Q.unit_of(c) is None and any(g.dep_ in ("appos", "conj") and g.pos_ == "NOUN" for g in c.children)]
         # "turn jeans and printed/VBN/conj T-shirts/dobj inside out": a participle behind "and" is the

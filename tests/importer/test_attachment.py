@@ -339,3 +339,8 @@ def test_two_ways_of_one_action_joined_by_or_share_its_phrases_and_a_sequence_do
 def test_a_placing_verb_s_goal_over_a_thing_hung_in_its_object_s_relative_clause_is_its_goal(parse):
     lay = parse("Lay the cloth you washed over the rail, then hang the towel next to it.")[0]
     assert _core(lay) == ("lay", ("cloth",), frozenset({("over", ("rail",))}))
+
+
+def test_a_list_split_at_its_commas_names_each_item_once(parse):
+    (put,) = parse("Put the handle, the screw and the cap back on in the reverse order.")
+    assert [o.noun.lemma for o in put.objects] == ["handle", "screw", "cap"]
