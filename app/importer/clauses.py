@@ -320,9 +320,9 @@ def _more_commands(found: list[_Instr], alt: list[_Instr], physical, sent: Span)
 
     if not found or len(alt) <= len(found):
         return False
-    mine = [key(b) for b in alt]
-    extra = [b for b in alt if key(b) not in [key(f) for f in found]]
-    return all(key(f) in mine for f in found) and bool(extra) and all(
+    first, mine = [key(b) for b in found], [key(b) for b in alt]
+    extra = [b for b in alt if key(b) not in first]
+    return all(k in mine for k in first) and bool(extra) and all(
         b.verb.lower_ in verbs and any(physical(w) for w in _arguments(b, of=False)) for b in extra)
 
 

@@ -1,9 +1,10 @@
 """Pronoun resolution: which earlier thing "it" / "them" names, chosen by a small scoring model.
 
 Every thing named before the pronoun is a candidate: each object and landmark of the step's
-earlier instructions (a coordinated group of objects also as one plural candidate), the nouns
-ahead of the pronoun's verb ("When the potatoes are soft, take them out") and what the previous
-step acted on.  A candidate's score adds up
+earlier instructions (a coordinated group of objects or landmarks also as one plural candidate),
+the nouns ahead of the pronoun's verb ("When the potatoes are soft, take them out"), what the
+previous step acted on and, last of all, what the how-to's title acts on unless the title makes
+it ("Plant a Tree ... water it deeply").  A candidate's score adds up
 
 * number: "it" names no plural and no group, "them" no singular (an unknown number is not judged);
 * recency: each instruction further back costs; a landmark was named after its object;
@@ -12,7 +13,9 @@ step acted on.  A candidate's score adds up
 * selectional fit (``data/coref.tsv``): what the pronoun's verb wants -- "fill it" a container,
   "close it" something that opens, "switch it on" a device, "set it on the stove" no stuff just
   poured into a container ("pour the oil into the pot and set it on the stove": the pot holds
-  it); else the ontology's preference for the objects of the verb's action ("drink it": a drink).
+  it); else the ontology's preference for the objects of the verb's action ("drink it": a drink);
+  "her" and "him" want an animal or a person;
+* absorption: a seasoning just added is part of what it went into ("add the sugar and heat it").
 
 Kinds are ontology classes (the candidate's WordNet senses mapped by ``app.kb.mapping``) or
 WordNet synsets (hypernyms of its senses).  The best score wins, a tie goes to the most recent.

@@ -370,9 +370,7 @@ class SemanticParser:
                 measured = any(Q.unit_of(c) or Q.glued(c) for c in pobjs)
                 amount = measured or any(Q.count_of(c) for c in pobjs)
                 # "stir in the cheese", "stir in a little more sugar", not "soak in water"
-                # (a food in WordNet's first three senses: "the onion" is a plant twice first)
-                stuff = bool(pobjs) and all((self.lex.edible_or_stuff(c.lemma_.lower(), c.lower_) or "noun.food" in self.lex.lexnames(
-                    self.lex.noun_lemma(c.lemma_.lower(), c.lower_))) and any(
+                stuff = bool(pobjs) and all(self._food_or_stuff(c) and any(
                     d.lower_ in _SOME_STUFF for d in c.subtree if d.i < c.i) for c in pobjs)
                 # "brush on a coat of varnish": an amount of stuff right behind is what goes on
                 coat = p.lower_ == "on" and p.i == verb.i + 1 and bool(pobjs) and all(S.content(c).i != c.i for c in pobjs)
@@ -509,6 +507,12 @@ class SemanticParser:
         if level is not None:
             b.quantities.append(level)
         return b
+
+    def _food_or_stuff(self, tok: Token) -> bool:
+        """A food or a stuff in WordNet's first senses (the first three for a food: "the onion" is a
+        plant twice before it is a food)."""
+        lemma = self.lex.noun_lemma(tok.lemma_.lower(), tok.lower_)
+        return self.lex.edible_or_stuff(tok.lemma_.lower(), tok.lower_) or "noun.food" in self.lex.lexnames(lemma)
 
     def _held_place(self, word: str, q: Token, goal: Token | None = None) -> bool:
         """"lay them on a towel on the counter", "keep it in a container in the fridge": behind a
