@@ -466,7 +466,8 @@ def comma_before(subject: Token, verb: Token) -> bool:
     end = subject.right_edge.i - (subject.right_edge.text == ",")    # (the comma may hang on the subject)
     # (", then pour ...": "then" may stand between the comma and the verb)
     gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ == "then" else 2
-    if not (subject.i < verb.i and verb.doc[end + 1].text == "," and end + gap == verb.i):
+    # (a subject whose subtree runs past the verb, in a broken parse, ends in no comma before it)
+    if not (subject.i < verb.i and end + gap == verb.i and verb.doc[end + 1].text == ","):
         return False
     # ("Tip in the lentils, the tomatoes/nsubj and the stock, bring ...": the rest of a list of things)
     return any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \

@@ -147,7 +147,7 @@ class VerbFinder:
         if self.lex.is_base_verb(tok.lower_) and any(c.dep_ == "dobj" for c in tok.children):
             return [(tok, True)]    # "unplug the toaster and empty/ADJ the tray": only a verb takes an object
         partner = next((c for c in tok.children if c.dep_ == "conj" and c.pos_ == "VERB"), None)
-        if commanded and partner is not None and self.lex.is_base_verb(tok.lower_) \
+        if commanded and partner is not None and partner.i > tok.i + 1 and self.lex.is_base_verb(tok.lower_) \
                 and tok.doc[tok.i + 1].dep_ == "cc" and any(c.dep_ == "dobj" for c in partner.children):
             # "... and open/JJ and close the shears": a base verb joined to a verb with an object shares it
             return [(tok, True), (partner, False)]

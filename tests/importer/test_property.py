@@ -1,7 +1,7 @@
 """Property: whatever text or HTML comes in, the importer answers or raises its own errors."""
 from __future__ import annotations
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from app.importer.errors import ImporterError
@@ -30,6 +30,7 @@ def _only_own_errors(call, arg):
 
 @_settings
 @given(st.one_of(SENTENCES, st.text(max_size=200)))
+@example("put is put F ( the")     # a subject whose parse runs past its verb (found by this test in CI)
 def test_text_import_raises_only_importer_errors(text):
     _only_own_errors(import_text, text)
 
