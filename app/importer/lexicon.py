@@ -49,7 +49,7 @@ def read_words(path: Path) -> frozenset[str]:
 @functools.lru_cache(maxsize=1)
 def phrase_words() -> dict[str, frozenset[str]]:
     """The word lists of ``data/phrase_words.txt`` by kind (bare_idioms, manner, levels, quantifiers,
-    extents, conditions)."""
+    extents, conditions, positions)."""
     found: dict[str, set[str]] = {}
     for line in (_DATA / "phrase_words.txt").read_text(encoding="utf-8").splitlines():
         line = line.split("#", 1)[0]

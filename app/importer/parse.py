@@ -565,6 +565,9 @@ class SemanticParser:
             return False
         if p.lower_ == "with":
             return self.lex.chooses(b.lemma)
+        pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
+        if p.lower_ == "at" and pobj is not None and pobj.lemma_.lower() in phrase_words()["positions"]:
+            return True     # "open the vents at the top", "the camera hole at the top": which vents
         if p.lower_ == "around":
             # "wash the skin around the splinter", "brush out the corners around the float": which
             # skin; behind a verb of motion the thing goes around ("twist the fabric around your fingers")

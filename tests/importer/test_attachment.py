@@ -344,3 +344,14 @@ def test_a_placing_verb_s_goal_over_a_thing_hung_in_its_object_s_relative_clause
 def test_a_list_split_at_its_commas_names_each_item_once(parse):
     (put,) = parse("Put the handle, the screw and the cap back on in the reverse order.")
     assert [o.noun.lemma for o in put.objects] == ["handle", "screw", "cap"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Open the vents at the top.", ("open", ("vent",), frozenset())),
+    ("Lift the turf out in pieces.", ("lift", ("turf",), frozenset())),
+    # a placing verb takes the thing to the part
+    ("Put the jar at the back of the shelf.", ("put", ("jar",), frozenset({("at", ("back",))}))),
+])
+def test_at_a_part_of_the_whole_says_which_thing_and_in_pieces_is_a_manner(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
