@@ -209,6 +209,9 @@ class SemanticParser:
                 g.dep_ == "pobj" and self.lex.physical(g.lemma_.lower()) for g in p.children) for p in prep_toks):
             lifted = S.goal_in_object_clause(verb, dobjs)
             prep_toks += [lifted] if lifted is not None else []
+        if not any(p.lower_ == "with" for p in prep_toks):
+            tool = S.tool_in_object_clause(dobjs, self.lex)
+            prep_toks += [tool] if tool is not None else []
         if not particles:
             lemma = self._particle_on_object(lemma, dobjs, prep_toks)
         b = _Instr(verb=verb, lemma=lemma, offset=verb.idx, complement=C.complement(verb, lemma, small, self.lex),

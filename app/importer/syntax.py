@@ -736,6 +736,22 @@ _WHERE_VERBS = frozenset({"be", "sit", "lie", "stand", "belong", "stay", "remain
 _LIFTED_GOALS = {"over", "across", "under", "around"}
 
 
+def tool_in_object_clause(dobjs: list[Token], lex: Lexicon) -> Token | None:
+    """"wipe off any wax that is still sitting on the surface with the cloth": a "with" of a made
+    thing that closes the object's relative clause, whose verb uses no tool of its own (a state or a
+    motion of the thing: "sits", "squeezes out"), is the action's tool."""
+    for clause in (t for d in dobjs for t in d.children if t.dep_ == "relcl" and t.pos_ in ("VERB", "AUX")):
+        if any(c.dep_ in ("dobj", "dative") for c in clause.children) or clause.lemma_.lower() in ("fill", "cover", "come"):
+            continue    # ("the pan you filled with water", "the one that came with it")
+        phrases = [c for c in clause.children if c.dep_ in ("prep", "dobj", "advmod", "xcomp", "ccomp")]
+        tool = phrases[-1] if phrases and phrases[-1].dep_ == "prep" and phrases[-1].lower_ == "with" else None
+        pobj = next((g for g in tool.children if g.dep_ == "pobj"), None) if tool is not None else None
+        if pobj is not None and lex.artifact(lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_)) \
+                and not lex.is_substance(pobj.lemma_.lower()):
+            return tool
+    return None
+
+
 def goal_in_object_clause(verb: Token, dobjs: list[Token]) -> Token | None:
     """"Put any toys your child has outgrown in a box", "carry the cups that don't belong in the room
     back to the kitchen": the goal of a placing verb that the parser hung in a relative clause of its

@@ -355,3 +355,11 @@ def test_a_list_split_at_its_commas_names_each_item_once(parse):
 def test_at_a_part_of_the_whole_says_which_thing_and_in_pieces_is_a_manner(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_tool_closing_the_object_s_relative_clause_is_the_action_s(parse):
+    wipe = parse("Wipe off any oil that is still sitting on the blade with a soft cloth, and put the knife away.")[0]
+    assert _core(wipe) == ("wipe_off", ("oil",), frozenset({("with", ("cloth",))}))
+    # a clause whose verb takes its own "with" keeps it
+    (empty,) = parse("Empty the pot you filled with water.")
+    assert _core(empty) == ("empty", ("pot",), frozenset())
