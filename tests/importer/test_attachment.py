@@ -363,3 +363,15 @@ def test_a_tool_closing_the_object_s_relative_clause_is_the_action_s(parse):
     # a clause whose verb takes its own "with" keeps it
     (empty,) = parse("Empty the pot you filled with water.")
     assert _core(empty) == ("empty", ("pot",), frozenset())
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Keep the seedlings in the shade for a week.", ("keep", ("seedling",), frozenset({("in", ("shade",))}))),
+    ("Move the pot into the shade.", ("move", ("pot",), frozenset({("into", ("shade",))}))),
+])
+def test_the_shade_is_a_place_things_are_kept_in(text, expected):
+    """The knowledge base links WordNet's shade (a state) to a place, so the phrase is kept."""
+    from app.importer.service import get_importer
+
+    (ins,), _ = get_importer().instructions(text)
+    assert _core(ins) == expected

@@ -454,6 +454,7 @@ classes:
   Pest: {parents: [HouseholdObject], label: "insect, spider, snail or rodent in a home or garden: ants, flies, aphids, slugs, rats"}
   # --- round 4 of widening (dev9/dev10): light, fixtures, frames, gifts, tubes -------------------
   Sunlight: {parents: [HouseholdQuantity], label: "sunlight, direct sun, daylight (kept in or out of it, like heat)"}
+  Shade-Light: {parents: [HouseholdQuantity], label: "shade: where direct sunlight does not fall (kept in it, moved into it)"}
   Fixture-Household: {parents: [HouseholdObject], label: "fixture: a thing fixed in place in a home (a tap, a shower head, a light fitting)"}
   PictureFrame: {parents: [HouseholdObject], label: "frame of a picture or a mirror"}
   Gift-Present: {parents: [HouseholdObject], label: "gift, present"}
