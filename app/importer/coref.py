@@ -255,11 +255,12 @@ class Resolver:
             stuff = lambda o: onto or (into or covered) and (   # noqa: E731
                 self._stuff(o) or bool(_SOME & set(o.adjectives)) or x.lemma in _POURING)
             group = tuple(x.objects)
+            added = [self._seasoning_added(x, o, numbers) for o in group]
             if len(group) > 1:
                 found.append(Candidate(group, True, "member" if removed else "object", age, all(map(stuff, group)),
-                                       all(self._seasoning_added(x, o, numbers) for o in group)))
+                                       all(added)))
             found += [Candidate((o,), self._plural(o, numbers, said), "member" if len(group) > 1 or removed else "object", age,
-                                stuff(o), self._seasoning_added(x, o, numbers)) for o in group]
+                                stuff(o), seasoning) for o, seasoning in zip(group, added)]
         return found
 
     @staticmethod

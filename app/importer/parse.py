@@ -578,7 +578,6 @@ class SemanticParser:
             return bool(senses) and senses[0].lexname() != "verb.motion"
         if p.lower_ not in ("in", "between", "on", "inside", "at"):
             return False
-        pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
         # ("turn the pot on its side" is how it ends up: only a place it is in says which)
         own = p.lower_ in ("in", "inside") and pobj is not None and any(
             c.dep_ == "poss" and c.lower_ in ("its", "their") for c in pobj.children)
