@@ -24,7 +24,7 @@ import re
 import unicodedata
 from dataclasses import replace
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 from spacy.tokens import Doc, Span, Token
 
@@ -291,12 +291,9 @@ def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delt
                     ante: Obj | None) -> Obj | None:
     """Parse ``prompt`` + the text with restored articles; offsets point into the text without them
     (``delta`` is where the prompted text would start in the step's text)."""
-    n = len(built)
     for s in _piece_sents(parser, prompt + variant.text, prompt=bool(prompt)):
-        ante = _parse(parser, s, 0, built, ante)
-    for b in built[n:]:
-        b.offset = delta + len(prompt) + variant.original_offset(b.offset - len(prompt))
-        b.delta = delta
+        ante = _parse(parser, s, delta, built, ante,
+                      where=lambda i: delta + len(prompt) + variant.original_offset(i - len(prompt)))
     return ante
 
 
@@ -339,11 +336,13 @@ def _accepted(found: list[_Instr], physical=None) -> bool:
         t.pos_ in ("ADV", "PUNCT", "SPACE") for t in head.verb.doc[head.verb.i + 1:]))
 
 
-def _parse(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr], ante: Obj | None) -> Obj | None:
+def _parse(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr], ante: Obj | None,
+           where: Callable[[int], int] | None = None) -> Obj | None:
+    """The commands of a sentence of a piece that starts at ``delta`` in the step's text (``where``:
+    another map of its offsets, for a text with restored articles)."""
     n = len(built)
-    ante = parser.sentence(sent, built, ante)
+    ante = parser.sentence(sent, built, ante, where=where or (lambda i: i + delta))
     for b in built[n:]:
-        b.offset += delta
         b.delta = delta
     return ante
 
@@ -537,10 +536,8 @@ def _aside(parser: SemanticParser, text: str, offset: int, built: list[_Instr], 
     new: list[_Instr] = []
     for sent in aside.sents:
         ante = parser.sentence(sent, new, host.objects[0] if host and host.objects and not new else ante,
-                               repair=False)
+                               repair=False, where=lambda i: offset + i)
     if new:
-        for b in new:
-            b.offset = offset + b.offset
         built.extend(new)
         return ante
     if host is None:

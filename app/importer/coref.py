@@ -186,11 +186,10 @@ class Resolver:
         """The things named before ``pronoun``, most recent first (its own instruction's are no
         candidates: "put a new bag in it" is not the bag)."""
         found: list[Candidate] = []
-        # in reading order: the parser may build a later command of the sentence first ("close the
-        # lid, zip the suitcase shut and weigh it": the suitcase, not the lid)
-        here = [x for x in b.earlier if x.verb.doc is b.verb.doc]
-        earlier = [x for x in b.earlier if x.verb.doc is not b.verb.doc] + sorted(
-            (x for x in here if x.offset < b.offset), key=lambda x: x.offset)
+        # in reading order: the parser may build a later command of the step first ("close the lid,
+        # zip the suitcase shut and weigh it": the suitcase, not the lid), and a command read again
+        # comes after those behind it ("Fry/NNP them ..., then pour in water": not the water)
+        earlier = sorted((x for x in b.earlier if x.offset < b.offset), key=lambda x: x.offset)
         found += self._named_by(earlier)
         # "if you are packing it for lunch, wrap it": a repeated pronoun names what the first did
         sent = pronoun.sent
@@ -209,7 +208,10 @@ class Resolver:
                     # "if the wood has cracks or holes, fill them": the things named together
                     found.append(Candidate(tuple(listed), True, role, age))
                 found.append(Candidate((o,), t.tag_ in PLURAL_TAGS, "member" if len(listed) > 1 else role, age))
-        if ante is not None and ante.mentions:
+        # (the step's last object carries what the step before named: in view only for a command the
+        # step has no earlier one before, read again after the later ones: "Fry/NNP them ..., then pour in water")
+        own = ante is not None and any(x.objects and x.objects[0].noun.lemma == ante.noun.lemma for x in b.earlier)
+        if ante is not None and ante.mentions and not (own and earlier):
             # the previous step's things, each as old as its instruction there
             for m in ante.mentions:
                 if m.role == "topic":

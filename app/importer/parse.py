@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass, field, replace
+from typing import Callable
 
 from spacy.language import Language
 from spacy.tokens import Span, Token
@@ -117,7 +118,10 @@ class SemanticParser:
 
     # --- sentences --------------------------------------------------------------------------
 
-    def sentence(self, sent: Span, built: list[_Instr], ante: Obj | None, repair: bool = True) -> Obj | None:
+    def sentence(self, sent: Span, built: list[_Instr], ante: Obj | None, repair: bool = True,
+                 where: Callable[[int], int] = lambda i: i) -> Obj | None:
+        """The commands of one sentence appended to ``built``; ``where`` maps a token's offset to the
+        step's text (a piece parsed alone), so a pronoun knows which commands came before it."""
         if sent.root.pos_ in ("NOUN", "PROPN") and sent[0].pos_ == "CCONJ" and built:
             # "... with fruits. And some brown sugar or maple syrup": a split coordination
             last = built[-1]
@@ -129,22 +133,24 @@ class SemanticParser:
             return ante     # an aside is an instruction only when it starts with its verb: "(then plug it in)"
         mine: list[_Instr] = []
         for verb, repaired in self.verbs.find(start, repaired_start):
-            b = self._instruction(verb, repaired, forced_object if verb.i == start.i else None, built, ante)
+            b = self._instruction(verb, repaired, forced_object if verb.i == start.i else None, built, ante, where)
             if b is None:
                 continue
-            for x in [b] + [self._gapped(b, noun, preps, ante) for noun, preps in b.gaps]:
+            for x in [b] + [self._gapped(b, noun, preps, ante, where) for noun, preps in b.gaps]:
                 built.append(x)
                 mine.append(x)
             if b.objects:
                 group = tuple(replace(o, coref=False) for o in b.objects) if len(b.objects) > 1 else ()
-                ante = replace(b.objects[0], coref=False, group=group, mentions=())
+                # (what the previous step named stays in view behind it: "Fry/NNP them ..., then pour
+                # in the water", read again, is about the dumplings of the step before)
+                ante = replace(b.objects[0], coref=False, group=group, mentions=ante.mentions if ante is not None else ())
         S.share_objects(mine)
         return ante
 
     # --- one instruction --------------------------------------------------------------------
 
     def _instruction(self, verb: Token, repaired: bool, forced_object: Token | None,
-                     built: list[_Instr], ante: Obj | None) -> _Instr | None:
+                     built: list[_Instr], ante: Obj | None, where: Callable[[int], int]) -> _Instr | None:
         base_form = repaired or (verb.tag_ in ("VBD", "VBN") and S.clause_initial(verb))
         lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
         # a particle follows the verb or its object ("place it in the basket with the handles down/prt" has none)
@@ -214,7 +220,7 @@ class SemanticParser:
             prep_toks += [tool] if tool is not None else []
         if not particles:
             lemma = self._particle_on_object(lemma, dobjs, prep_toks)
-        b = _Instr(verb=verb, lemma=lemma, offset=verb.idx, complement=C.complement(verb, lemma, small, self.lex),
+        b = _Instr(verb=verb, lemma=lemma, offset=where(verb.idx), complement=C.complement(verb, lemma, small, self.lex),
                    particle=loose if "_" not in lemma else None)
         measures += [c for c in verb.children if c.dep_ == "npadvmod" and S.dimension(c)]   # ("3 inches/npadvmod deep")
         b.quantities += [q for d in measures for q in Q.measure(d)]
@@ -288,9 +294,10 @@ class SemanticParser:
                         return f"{lemma}_{c.lower_}"
         return lemma
 
-    def _gapped(self, b: _Instr, noun: Token, preps: list[Token], ante: Obj | None) -> _Instr:
+    def _gapped(self, b: _Instr, noun: Token, preps: list[Token], ante: Obj | None,
+                where: Callable[[int], int]) -> _Instr:
         """The instruction of a gapped clause: ``b``'s verb, ``noun`` as object, ``preps`` its phrases."""
-        g = _Instr(verb=b.verb, lemma=b.lemma, offset=noun.idx, negated=b.negated, prior=b.prior, earlier=b.earlier + (b,))
+        g = _Instr(verb=b.verb, lemma=b.lemma, offset=where(noun.idx), negated=b.negated, prior=b.prior, earlier=b.earlier + (b,))
         g.skip = b.skip - {noun.i}
         own = {S.prep_parts(p, self.lex)[0] for p in preps}
         for tok in S.coordinated(noun, g.skip):

@@ -364,3 +364,17 @@ def test_both_standing_alone_names_the_two_things_in_view(parser):
 def test_them_after_a_listed_landmark_names_the_whole_list(parser):
     text = "Wipe a damp sponge over the shelves, the cabinet and the door, then dry them with a towel."
     assert _referent(parser, text) == [("shelf", True), ("cabinet", True), ("door", True)]
+
+
+@pytest.mark.parametrize("text", [
+    "Fry them for about 2 minutes until the bottoms are golden, then pour in 1/3 cup (80 ml) of water, "
+    "cover the pan right away and steam them for 6 minutes.",
+    "Fry them until golden, then pour in a little water and cover the pan.",
+])
+def test_a_command_read_again_sees_the_previous_step_not_the_later_commands(parser, text):
+    """"Fry" is tagged a proper noun and read again behind a cue after the commands behind it were
+    built: its "them" is what the step before acted on, not the water poured in later."""
+    before = parser.parse_step("Heat the oil in a large skillet and arrange the dumplings in it.")
+    first = parser.parse_step(text, before.antecedent).instructions[0]
+    assert first.verb.lemma == "fry"
+    assert [(o.noun.lemma, o.coref) for o in first.objects] == [("dumpling", True)]
