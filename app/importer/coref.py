@@ -64,6 +64,7 @@ W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
 ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "landmark": 0.0, "member": 0.0,
         "topic": -0.3}     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
+_NAMED = frozenset({"named", "subject", "introduced"})    # roles of words named outside the commands
 TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named one)
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
 W_AVOID = 2.0       # ... or avoids a kind it is
@@ -226,9 +227,12 @@ class Resolver:
             found.append(Candidate((ante,), None, "object", len(b.earlier) + 1))    # named before all these
         # (a thing acted on that WordNet files under a group or a quantity is still a thing: "put
         # the chunks in a pot, cover them")
-        found = [c for c in found if all(self.lex.physical(o.noun.lemma) or not self.lex.has_noun(o.noun.lemma)
-                                         or c.role in ("object", "member") and not self._abstract(o.noun.lemma)
-                                         for o in c.objs)]
+        # (and a word named outside the commands is a thing only in its usual senses: "when the surface
+        # has changed color, take it off the heat" is no color taken off)
+        found = [c for c in found if all(
+            self.lex.physical(o.noun.lemma) and not (c.role in _NAMED and self._abstract(o.noun.lemma, 3))
+            or not self.lex.has_noun(o.noun.lemma)
+            or c.role in ("object", "member") and not self._abstract(o.noun.lemma) for o in c.objs)]
         return sorted(found, key=lambda c: c.age)
 
     def _named_by(self, instrs: list[_Instr]) -> list[Candidate]:
@@ -317,9 +321,10 @@ class Resolver:
         food = next((s for s in self.lex.wn.synsets(obj.noun.lemma, "n") if s.lexname() == "noun.food"), None)
         return food is not None and any(h.name() == _SEASONING for h in food.closure(lambda s: s.hypernyms()))
 
-    def _abstract(self, lemma: str) -> bool:
-        """WordNet's first two senses are acts, thoughts, times or states ("a decision", "a while")."""
-        return all(s.lexname() in _ABSTRACT for s in self.lex.wn.synsets(lemma, "n")[:2])
+    def _abstract(self, lemma: str, usual: int = 2) -> bool:
+        """WordNet's first ``usual`` senses are acts, thoughts, times or states ("a decision", "a
+        while"; "a color" in three: the shade of a lamp is a thing in its third)."""
+        return all(s.lexname() in _ABSTRACT for s in self.lex.wn.synsets(lemma, "n")[:usual])
 
     def _kinds(self, lemma: str) -> tuple[tuple[str, ...], frozenset[str]]:
         """(ontology concepts, WordNet synsets with their hypernyms) of the word's usual physical

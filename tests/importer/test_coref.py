@@ -378,3 +378,25 @@ def test_a_command_read_again_sees_the_previous_step_not_the_later_commands(pars
     first = parser.parse_step(text, before.antecedent).instructions[0]
     assert first.verb.lemma == "fry"
     assert [(o.noun.lemma, o.coref) for o in first.objects] == [("dumpling", True)]
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("When the whole surface has changed color, take it off the heat.", "wok"),
+    ("Remove it from the heat as soon as the oil smokes.", "wok"),
+])
+def test_what_comes_off_the_heat_is_the_pan_or_its_food_and_no_color(parser, command, expected):
+    """Not the fan just switched on, and not the color a leading clause names (WordNet's usual
+    senses of "color" are attributes)."""
+    before = parser.parse_step("Set the wok on a burner over high heat.")
+    before = parser.parse_step("Tilt the wok and switch on the fan.", before.antecedent)
+    assert _referent(parser, command, before.antecedent) == [(expected, True)]
+
+
+@pytest.mark.parametrize("command", ["When the whole surface has changed color, let it cool.",
+                                     "When the whole surface has changed color, wipe it with a towel."])
+def test_a_word_named_outside_the_commands_is_a_thing_only_in_its_usual_senses(parser, command):
+    """WordNet's first three senses of "color" are attributes: the leading clause names no thing the
+    pronoun could be (which earlier thing it is, the fan or the wok, recency decides)."""
+    before = parser.parse_step("Set the wok on a burner over high heat.")
+    before = parser.parse_step("Tilt the wok and switch on the fan.", before.antecedent)
+    assert _referent(parser, command, before.antecedent) in ([("wok", True)], [("fan", True)])
