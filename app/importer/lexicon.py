@@ -380,6 +380,11 @@ class Lexicon:
         ("the counter dry": dry; not "the TV remote", a remote control)."""
         return self.adjective_like(tok, alone=False) and not self.physical(tok.lower_)
 
+    def adjective_over_noun(self, word: str) -> int:
+        """How much more often WordNet's tagged corpus uses the word as an adjective than as a noun
+        (> 0: "flat", "snug"; < 0: "level", "top")."""
+        return self.tagged_count(word, "a") - self.tagged_count(word, "n")
+
     def adjective_like(self, tok: Token, alone: bool = True) -> bool:
         """A bare word (or with ``alone=False`` any word) the tagger took for a noun that WordNet
         knows mostly as an adjective."""

@@ -170,8 +170,14 @@ def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
     if dobj.pos_ == "NOUN" and lex.adjective_like(dobj, alone=False):
         # ("lay a napkin/amod flat/appos": a noun the parser made a modifier is the thing, even
         # when the state also names one)
-        before = next((c for c in dobj.children if c.i == dobj.i - 1 and c.pos_ in ("NOUN", "PROPN") and (
-            c.dep_ == "compound" and lex.resulting_state(dobj) or c.dep_ == "amod")), None)
+        # ("hold a wrapper/compound flat", "pinch the top/JJ,amod shut": a state the corpus uses
+        # mostly as an adjective, behind a word it uses mostly as a noun)
+        # (not a part: "press an orange half onto the cone" presses the half)
+        used = lex.adjective_over_noun(dobj.lower_) > 0 and lex.lexnames(dobj.lower_, top=1) != ["noun.quantity"]
+        before = next((c for c in dobj.children if c.i == dobj.i - 1 and (
+            c.pos_ in ("NOUN", "PROPN") and (c.dep_ == "compound" and (used or lex.resulting_state(dobj))
+                                             or c.dep_ == "amod")
+            or c.pos_ == "ADJ" and c.dep_ == "amod" and used and lex.adjective_over_noun(c.lower_) < 0)), None)
         if before is not None:
             return before
     if dobj.tag_ in ("JJS", "JJR") and not (dobj.tag_ == "JJR" and lex.has_noun(dobj.lower_)

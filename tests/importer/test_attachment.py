@@ -375,3 +375,17 @@ def test_the_shade_is_a_place_things_are_kept_in(text, expected):
 
     (ins,), _ = get_importer().instructions(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Hold a wrapper flat in one palm.", ("hold", ("wrapper",), frozenset({("in", ("palm",))}))),
+    ("Pinch the top shut.", ("pinch", ("top",), frozenset())),
+    ("Pull the free end snug.", ("pull", ("end",), frozenset())),
+    # a part is the thing, not a state of the fruit
+    ("Press an orange half onto the cone.", ("press", ("half",), frozenset({("onto", ("cone",))}))),
+])
+def test_a_state_the_corpus_uses_as_an_adjective_heads_no_object(parse, text, expected):
+    """The tagger made "flat", "shut", "snug" the object's noun and the thing their modifier: the
+    thing is the object, whatever WordNet's rarer noun senses of the state are ("a flat")."""
+    (ins,) = parse(text)
+    assert _core(ins) == expected
