@@ -82,6 +82,12 @@ def _fixed_things() -> frozenset[str]:
     return frozenset(w.strip() for w in lines if w.strip() and not w.startswith("#"))
 
 
+@functools.lru_cache(maxsize=1)
+def _flow_sources() -> frozenset[str]:
+    lines = (_DATA / "flow_sources.txt").read_text(encoding="utf-8").splitlines()
+    return frozenset(w.strip() for w in lines if w.strip() and not w.startswith("#"))
+
+
 _PLACE_KINDS = frozenset({"furniture.n.01", "home_appliance.n.01", "supporting_structure.n.01",
                           "surface.n.01", "room.n.01", "support.n.10"})
 
@@ -276,6 +282,13 @@ class Lexicon:
         (``data/fixed_things.txt``: floor, wall, window, sink): a thing that stays where it is."""
         senses = self.wn.synsets(lemma, "n")
         return bool(senses) and any(h.name() in _fixed_things() for h in senses[0].closure(lambda s: s.hypernyms()))
+
+    def flow_source(self, lemma: str) -> bool:
+        """One of WordNet's first three noun senses is a thing water runs from, or a liquid
+        (``data/flow_sources.txt``: a tap, a shower, running water)."""
+        kinds = _flow_sources()
+        return any(h.name() in kinds for s in self.wn.synsets(lemma, "n")[:3]
+                   for h in [s, *s.closure(lambda x: x.hypernyms())])
 
     def same_kind(self, word: Token, partner: Token) -> bool:
         """Two coordinated words name the same kind of thing (some WordNet noun sense of both is a

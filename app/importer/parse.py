@@ -467,7 +467,8 @@ class SemanticParser:
                 continue
             static = (p.head.lower_ if p.head.lower_ in S.NEXT_HEADS else p.lower_) in S.STATIC_PREPS \
                 or S.prep_parts(p, self.lex)[0] in ("in_front_of", "next_to", "in_back_of")
-            if b.objects and (static and (p.i == b.object_end + 1 and self.lex.placeless(b.lemma) or S.behind_fixed_object(
+            if b.objects and (static and (p.i == b.object_end + 1 and self.lex.placeless(b.lemma) and not self._under_flow(p)
+                                          or S.behind_fixed_object(
                     p, verb, self.lex) and not self.lex.takes_place(b.lemma)) or self._which_object(b, p)):
                 # "empty the saucer under the pot", "vacuum the floor under the sofa": which saucer, which floor
                 self._describe_object(b, p, ante)
@@ -591,6 +592,13 @@ class SemanticParser:
         # (a region filled or covered with something: "dig out a hole on the oasis" places the hole)
         filled = any(t.dep_ == "prep" and t.lower_ == "with" and t.i > p.i for t in b.verb.subtree)
         return own or filled and self.lex.region(b.objects[-1].noun.lemma)
+
+    def _under_flow(self, p: Token) -> bool:
+        """"wet the bristles under a lukewarm tap": under running water or a tap is where the
+        action happens, whatever the verb (not which bristles)."""
+        pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
+        return p.lower_ in ("under", "beneath") and pobj is not None and self.lex.flow_source(
+            self.lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_))
 
     def _amount_landmark(self, goal: Token) -> bool:
         """"fold it in half around the filling": an amount (half, thirds) is no place a locative could

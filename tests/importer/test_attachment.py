@@ -389,3 +389,14 @@ def test_a_state_the_corpus_uses_as_an_adjective_heads_no_object(parse, text, ex
     thing is the object, whatever WordNet's rarer noun senses of the state are ("a flat")."""
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Wet the bristles under a lukewarm tap.", ("wet", ("bristle",), frozenset({("under", ("tap",))}))),
+    ("Dampen the sponge under the faucet.", ("dampen", ("sponge",), frozenset({("under", ("faucet",))}))),
+    # (a thing above says which one: the saucer is the one under the pot)
+    ("Empty the saucer under the pot.", ("empty", ("saucer",), frozenset())),
+])
+def test_under_a_tap_is_where_a_verb_that_moves_nothing_acts(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
