@@ -215,6 +215,11 @@ class SemanticParser:
                 g.dep_ == "pobj" and self.lex.physical(g.lemma_.lower()) for g in p.children) for p in prep_toks):
             lifted = S.goal_in_object_clause(verb, dobjs)
             prep_toks += [lifted] if lifted is not None else []
+        # "put a bowl and a tray next/advmod<tray to your board", "keep the pan well away/advmod<pan
+        # from the fire": a relation the parser hung on an object is the action's
+        prep_toks += [p for d in dobjs for t in dict.fromkeys([d, *S.coordinated(d)]) for a in t.children
+                      if a.dep_ == "advmod" and a.lower_ in S.NEXT_HEADS and a.i > t.i
+                      for p in a.children if p.dep_ == "prep" and p not in prep_toks]
         if not any(p.lower_ == "with" for p in prep_toks):
             tool = S.tool_in_object_clause(dobjs, self.lex)
             prep_toks += [tool] if tool is not None else []

@@ -400,3 +400,13 @@ def test_a_state_the_corpus_uses_as_an_adjective_heads_no_object(parse, text, ex
 def test_under_a_tap_is_where_a_verb_that_moves_nothing_acts(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Put a small bowl of water and a floured baking tray next to your cutting board.",
+     ("put", ("bowl", "baking_tray"), frozenset({("next_to", ("cutting_board",))}))),
+])
+def test_a_relation_the_parser_hung_on_the_object_is_the_actions(parse, text, expected):
+    """"next/advmod" hangs on the last listed object; the relation places both."""
+    (ins,) = parse(text)
+    assert _core(ins) == expected
