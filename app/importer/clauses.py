@@ -533,10 +533,13 @@ def _aside(parser: SemanticParser, text: str, offset: int, built: list[_Instr], 
     aside = prepare_doc(parser.nlp, parser.lex, text)
     if parser.lex.discourse_marker(aside.text):
         return ante
-    new: list[_Instr] = []
+    # (the commands before it are in view of its pronouns: "cover the jar with its lid (don't screw
+    # it on tight)" is the lid)
+    trial = list(before)
     for sent in aside.sents:
-        ante = parser.sentence(sent, new, host.objects[0] if host and host.objects and not new else ante,
-                               repair=False, where=lambda i: offset + i)
+        ante = parser.sentence(sent, trial, host.objects[0] if host and host.objects and len(trial) == len(before)
+                               else ante, repair=False, where=lambda i: offset + i)
+    new = trial[len(before):]
     if new:
         built.extend(new)
         return ante

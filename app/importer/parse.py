@@ -122,15 +122,19 @@ class SemanticParser:
                  where: Callable[[int], int] = lambda i: i) -> Obj | None:
         """The commands of one sentence appended to ``built``; ``where`` maps a token's offset to the
         step's text (a piece parsed alone), so a pronoun knows which commands came before it."""
-        if sent.root.pos_ in ("NOUN", "PROPN") and sent[0].pos_ == "CCONJ" and built:
-            # "... with fruits. And some brown sugar or maple syrup": a split coordination
+        if sent.root.pos_ in ("NOUN", "PROPN") and sent[0].pos_ == "CCONJ" and built and repair:
+            # "... with fruits. And some brown sugar or maple syrup": a split coordination (not an
+            # aside: "2 teaspoons of sugar (or honey, or none at all)")
             last = built[-1]
             if last.last_arg is not None:
                 last.last_arg[1].extend(self.objects.build(t, ante)[0] for t in S.coordinated(sent.root))
             return ante
         start, forced_object, repaired_start = self.verbs.repair(sent) if repair else (sent.root, None, False)
-        if not repair and (start.pos_ != "VERB" or any(t.pos_ not in ("ADV", "CCONJ") for t in sent[: start.i - sent.start])):
-            return ante     # an aside is an instruction only when it starts with its verb: "(then plug it in)"
+        if not repair and (start.pos_ != "VERB" or any(t.pos_ not in ("ADV", "CCONJ") and not (
+                t.lower_ == "do" and t.head.i == start.i or t.dep_ == "neg") for t in sent[: start.i - sent.start])):
+            # an aside is an instruction only when it starts with its verb: "(then plug it in)",
+            # "(don't put it in the fridge)"
+            return ante
         mine: list[_Instr] = []
         for verb, repaired in self.verbs.find(start, repaired_start):
             b = self._instruction(verb, repaired, forced_object if verb.i == start.i else None, built, ante, where)
@@ -640,7 +644,8 @@ class SemanticParser:
             b.quantity_tokens.add(measured.i)
             return
         word, landmarks, kind = S.prep_parts(p, self.lex)
-        landmarks = [lm for lm in S.outside(landmarks, b.skip) if not S.bare_adverb(p, lm, self.lex)]
+        landmarks = [lm for lm in S.outside(landmarks, b.skip) if not S.bare_adverb(p, lm, self.lex)
+                     and not S.bare_state(lm, self.lex)]
         if word == "to" and landmarks and all(S.infinitive_taken_for_landmark(lm, self.lex) for lm in landmarks):
             return      # "leave them on the counter to air/pobj for an hour": how long they air
         for lm in [lm for lm in landmarks if S.reciprocal(lm)]:

@@ -788,6 +788,13 @@ def bare_adverb(p: Token, lm: Token, lex: Lexicon) -> bool:
         and lex.adverb_phrase(p.lower_, lm.lower_)
 
 
+def bare_state(lm: Token, lex: Lexicon) -> bool:
+    """"screw it on/prep tight/JJ,pobj": an adjective WordNet has no noun for, alone behind the
+    preposition, is the state the thing ends in (the preposition a particle), no landmark."""
+    return lm.pos_ == "ADJ" and not lex.has_noun(lm.lower_) and not any(
+        c.dep_ in ("det", "poss", "nummod", "compound") for c in lm.children)
+
+
 def reciprocal(tok: Token) -> bool:
     """"each other", "one another": the things acted on themselves, no landmark of their own."""
     near = {c.lower_ for c in tok.children if abs(c.i - tok.i) == 1}

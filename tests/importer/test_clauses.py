@@ -304,3 +304,20 @@ def test_a_negated_command_behind_comma_and_closes_a_when_clause(parse):
     cores = [_core(i) for i in parse(
         "Turn the fan off when you go to bed or leave the room, and never use the fan near water.")]
     assert [c[0] for c in cores] == ["turn_off", "use"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Spread the rice out on a tray (don't put it in the fridge, which makes the grains hard).",
+     [("spread_out", ("rice",), frozenset({("on", ("tray",))}), False),
+      ("put", ("rice",), frozenset({("in", ("fridge",))}), True)]),
+    # the aside's pronoun sees the commands before it: the lid, not the jar; "on tight" is no place
+    ("Cover the jar loosely with its lid (don't screw it on tight) and leave it on a plate.",
+     [("cover", ("jar",), frozenset({("with", ("lid",))}), False),
+      ("screw", ("lid",), frozenset(), True),
+      ("leave", ("jar",), frozenset({("on", ("plate",))}), False)]),
+    # an aside that lists alternatives adds no objects
+    ("Add 2 teaspoons of sugar (or honey, or none at all) and heat the milk.",
+     [("add", ("sugar",), frozenset(), False), ("heat", ("milk",), frozenset(), False)]),
+])
+def test_a_negated_command_in_an_aside_is_an_instruction(parse, text, expected):
+    assert sorted((*_core(i), i.negated) for i in parse(text)) == sorted(expected)
