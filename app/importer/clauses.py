@@ -162,7 +162,8 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
     if sent.text.rstrip().endswith("?"):
         return ante     # "Why not add a little honey?": a question suggests, it does not command
     first = next((t for t in sent if t.pos_ not in _OPENERS), None)
-    if first is not None and first.lower_ in NARRATORS and first.dep_ in ("nsubj", "nsubjpass"):
+    if first is not None and first.lower_ in NARRATORS and first.dep_ in ("nsubj", "nsubjpass") \
+            and not S.consequence_root(sent.root):
         return ante     # "I walk to the bedroom, then find the computer": a narrative, every verb is told
     if first is not None and _described_subject(first):
         return ante     # "Batter that sticks to the iron burns ...": a statement about a thing

@@ -440,6 +440,22 @@ def consequence_command(verb: Token, lex=None) -> bool:
         c.dep_ in ("nsubj", "nsubjpass", "expl") or c.tag_ == "MD" for c in verb.head.children)
 
 
+def consequence_root(verb: Token) -> bool:
+    """ "They stay very hot inside, so cut/VBD,ROOT them in half": the parser made the command the
+    root and the statement before ", so" / ", but" its clausal complement; the command is drawn from
+    the statement whoever it is about ("they" are the peppers, no narrator)."""
+    base = verb.tag_ in ("VB", "VBP") or verb.tag_ in ("VBD", "VBN") and verb.lower_ == verb.lemma_.lower()
+    if verb.dep_ != "ROOT" or not base or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark", "aux") and c.lower_ not in ("do", "does")
+                                              for c in verb.children):
+        return False
+    j = verb.i - 1
+    while j > 0 and (verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so" or verb.doc[j].lower_ in ("do", "n't", "not")):
+        j -= 1
+    return j >= 1 and verb.doc[j].lower_ in ("so", "but") and verb.doc[j - 1].text in (",", ";") and any(
+        c.dep_ in ("ccomp", "advcl") and c.i < j and any(g.dep_ in ("nsubj", "nsubjpass", "expl") for g in c.children)
+        for c in verb.children)
+
+
 def run_on_command(verb: Token) -> bool:
     """ "add 400ml of milk (up to the line) shake the bottle": a base-form verb behind a comma, a
     conjunction or a removed parenthetical that the parser made the complement of the command

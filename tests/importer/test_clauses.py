@@ -321,3 +321,11 @@ def test_a_negated_command_behind_comma_and_closes_a_when_clause(parse):
 ])
 def test_a_negated_command_in_an_aside_is_an_instruction(parse, text, expected):
     assert sorted((*_core(i), i.negated) for i in parse(text)) == sorted(expected)
+
+
+def test_a_command_behind_so_is_one_whoever_the_statement_before_is_about(parse):
+    """"they" are the peppers, no narrator: the parser made "cut/VBD" the root and the statement its
+    complement."""
+    *_, cut = parse("Let the peppers rest for 5 minutes. They stay very hot inside, so cut them in half for children.")
+    assert _core(cut) == ("cut", ("pepper",), frozenset({("in", ("half",))}))
+    assert parse("I walk to the bedroom, then find the computer.") == ()
