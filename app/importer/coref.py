@@ -181,11 +181,17 @@ class Resolver:
                 s -= W_ABSORBED
             return s
 
-        return max(candidates, key=score).objs     # max keeps the first (most recent) of equals
+        best = max(candidates, key=score)     # max keeps the first (most recent) of equals
+        if plural and best.plural is False and ante is not None and ante.mentions:
+            # ("take the lid off and let them fry": no thing of the step is "them"; what the step
+            # before named is in view again (not for "it": the tagger makes "the lens" a plural))
+            best = max(self.candidates(pronoun, b, ante, carried=True), key=score)
+        return best.objs
 
-    def candidates(self, pronoun: Token, b: _Instr, ante: Obj | None) -> list[Candidate]:
+    def candidates(self, pronoun: Token, b: _Instr, ante: Obj | None, carried: bool = False) -> list[Candidate]:
         """The things named before ``pronoun``, most recent first (its own instruction's are no
-        candidates: "put a new bag in it" is not the bag)."""
+        candidates: "put a new bag in it" is not the bag); with ``carried``, also those of the step
+        before, which the step's last object carries."""
         found: list[Candidate] = []
         # in reading order: the parser may build a later command of the step first ("close the lid,
         # zip the suitcase shut and weigh it": the suitcase, not the lid), and a command read again
@@ -212,7 +218,7 @@ class Resolver:
         # (the step's last object carries what the step before named: in view only for a command the
         # step has no earlier one before, read again after the later ones: "Fry/NNP them ..., then pour in water")
         own = ante is not None and any(x.objects and x.objects[0].noun.lemma == ante.noun.lemma for x in b.earlier)
-        if ante is not None and ante.mentions and not (own and earlier):
+        if ante is not None and ante.mentions and (carried or not (own and earlier)):
             # the previous step's things, each as old as its instruction there
             for m in ante.mentions:
                 if m.role == "topic":

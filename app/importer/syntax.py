@@ -850,8 +850,11 @@ def command_in_clause(d: Token, command: Token, lex) -> bool:
     # ("let them dry and brush on/prep a coat of varnish": a particle read as a preposition)
     particle = d.i + 1 < len(d.doc) and d.doc[d.i + 1].dep_ == "prep" and d.doc[d.i + 1].head.i == d.i \
         and lex.phrasal(f"{d.lower_}_{d.doc[d.i + 1].lower_}", learned=False)
-    if any(c.dep_ in ("nsubj", "nsubjpass", "aux", "auxpass") for c in d.children) \
-            or not (particle or any(c.dep_ == "dobj" for c in d.children)):
+    # ("until small bubbles rise and don't let/conj<rise the wine boil", "once the water has cooked away
+    # and let/conj<cooked them fry": the clause "let" takes stands for its object)
+    let = d.lemma_.lower() == "let" and any(c.dep_ == "ccomp" for c in d.children)
+    if any(c.dep_ in ("nsubj", "nsubjpass", "auxpass") or c.dep_ == "aux" and c.lower_ != "do" for c in d.children) \
+            or not (particle or let or any(c.dep_ == "dobj" for c in d.children)):
         return False
     j = d.i - 1
     while j > 0 and d.doc[j].lower_ in ("never", "not", "n't", "do", "always"):

@@ -329,3 +329,20 @@ def test_a_command_behind_so_is_one_whoever_the_statement_before_is_about(parse)
     *_, cut = parse("Let the peppers rest for 5 minutes. They stay very hot inside, so cut them in half for children.")
     assert _core(cut) == ("cut", ("pepper",), frozenset({("in", ("half",))}))
     assert parse("I walk to the bedroom, then find the computer.") == ()
+
+
+def test_let_coordinated_with_a_subordinate_clause_is_the_next_command(parse):
+    """The parser made "let" a conjunct of the verb of the "until" / "once" clause before it."""
+    *_, let = parse("Heat the wine over low heat until small bubbles rise to the surface and don't let the wine boil.")
+    assert (let.verb.lemma, [o.noun.lemma for o in let.objects], let.negated) == ("let", ["wine"], True)
+
+
+def test_them_that_no_thing_of_the_step_can_be_names_the_previous_steps_things():
+    """"them" is no lid: what the step before acted on is in view again."""
+    from app.importer.service import get_importer
+
+    parser = get_importer().parser
+    before = parser.parse_step("Arrange the dumplings in the hot pan.")
+    *_, let = parser.parse_step("Take the lid off once the water has cooked away and let them fry for another minute.",
+                                before.antecedent).instructions
+    assert (let.verb.lemma, [(o.noun.lemma, o.coref) for o in let.objects]) == ("let", [("dumpling", True)])
