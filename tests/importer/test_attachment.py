@@ -410,3 +410,12 @@ def test_a_relation_the_parser_hung_on_the_object_is_the_actions(parse, text, ex
     """"next/advmod" hangs on the last listed object; the relation places both."""
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Scoop out a mugful of the cooking water.", ("scoop_out", ("water",), frozenset())),
+    ("Pour a bucketful of warm water over the steps.", ("pour", ("water",), frozenset({("over", ("step",))}))),
+])
+def test_a_containers_fill_is_an_amount_of_the_stuff(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
