@@ -167,6 +167,14 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         return ante     # "I walk to the bedroom, then find the computer": a narrative, every verb is told
     if first is not None and _described_subject(first):
         return ante     # "Batter that sticks to the iron burns ...": a statement about a thing
+    cut = _statement_cut(sent, parser.lex) if split else None
+    if cut is not None:
+        # "screw each one in by hand first, it should go in easily": the command and the statement
+        # the parser made its root, read apart
+        for start, end in ((sent.start_char, cut[0]), (cut[1], sent.end_char)):
+            for s in _piece_sents(parser, sent.doc.text[start:end]):
+                ante = _clause(parser, s, delta + start, built, ante)
+        return ante
     starts = command_starts(sent, parser) if split else []
     if starts:
         pieces = _pieces(sent, starts)
@@ -346,6 +354,30 @@ def _parse(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr], 
     for b in built[n:]:
         b.delta = delta
     return ante
+
+
+def _statement_cut(sent: Span, lex) -> tuple[int, int] | None:
+    """Where a comma splice turns from the command the sentence opens with to a statement with a
+    subject of its own that the parser made the root ("now shake it hard for 5 minutes, wrap it in
+    a towel, it gets painfully cold"): the end of the command's part and the start of the
+    statement's (character offsets), else None."""
+    root = sent.root
+    first = next((t for t in sent if t.pos_ not in _OPENERS and not t.is_space), None)
+    subject = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass", "expl")), None)
+    if first is None or subject is None or root.pos_ not in ("VERB", "AUX") or first.i == root.i \
+            or not (first.is_alpha and first.pos_ != "AUX" and lex.is_base_verb(first.lower_)):
+        return None
+    # (a statement: its verb is finite or has a modal, not a command whose list the parser cut
+    # ("put the cabbage, the carrots and the onion/nsubj in a bowl, sprinkle/VBP the salt"); and
+    # the first word is no label ("edit: ...")
+    finite = root.tag_ in ("VBZ", "VBD") or any(c.dep_ == "aux" and c.tag_ == "MD" for c in root.children)
+    if not finite or first.i + 1 < len(sent.doc) and sent.doc[first.i + 1].text == ":":
+        return None
+    edge = subject.left_edge.i
+    comma = sent.doc[edge - 1] if edge - 1 > first.i + 1 else None    # (not "Yellow, hazy headlights can ...")
+    if comma is None or comma.text != "," or root.i < edge or not first.is_ancestor(comma) and first.head.i != root.i:
+        return None
+    return comma.idx, sent.doc[edge].idx
 
 
 def initial_verb(sent: Span, lex) -> Token | None:

@@ -346,3 +346,23 @@ def test_them_that_no_thing_of_the_step_can_be_names_the_previous_steps_things()
     *_, let = parser.parse_step("Take the lid off once the water has cooked away and let them fry for another minute.",
                                 before.antecedent).instructions
     assert (let.verb.lemma, [(o.noun.lemma, o.coref) for o in let.objects]) == ("let", [("dumpling", True)])
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("now shake the bag hard for 5 minutes, wrap it in a towel or wear gloves, it gets painfully cold",
+     [("shake", ("bag",), frozenset()), ("wrap", ("bag",), frozenset({("in", ("towel",))})),
+      ("wear", ("glove",), frozenset())]),
+    ("Shave after a hot shower or hold a wet washcloth on your face, the heat softens the stubble.",
+     [("shave", (), frozenset()), ("hold", ("washcloth",), frozenset({("on", ("face",))}))]),
+    # (a list the parser cut is no statement: "the onion/nsubj" is still put in the bowl)
+    ("Put the cabbage, the carrots and the onion in your largest bowl, sprinkle the salt over them.",
+     [("put", ("cabbage", "carrot", "onion"), frozenset({("in", ("bowl",))})), ("sprinkle", ("salt",))]),
+])
+def test_a_statement_spliced_on_behind_the_commands_is_read_apart(parse, text, expected):
+    """The parser made the closing statement the root and the commands its clauses."""
+    cores = _cores(parse(text))
+    assert len(cores) == len(expected) and [c[:len(e)] for c, e in zip(cores, expected)] == expected
+
+
+def test_a_spliced_statement_after_one_word_is_no_command(parse):
+    assert parse("Yellow, hazy headlights can cut the light on the road by half.") == ()
