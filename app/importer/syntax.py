@@ -470,7 +470,8 @@ def leading_command(verb: Token) -> bool:
     adverbial clause of the next one, with no subordinator ("if", "when", "to") of its own."""
     # ("Screw/VBD the nuts back on, then tighten them": a past tag on a word spelled as its base form)
     base = verb.tag_ == "VB" or verb.tag_ in ("VBD", "VBN") and verb.lower_ == verb.lemma_.lower()
-    return (verb.dep_ == "advcl" and base and verb.i == verb.sent.start and verb.i < verb.head.i
+    # (behind the cue too: "Please park/advcl<switch on level ground, switch off the engine")
+    return (verb.dep_ == "advcl" and base and clause_initial(verb) and verb.i < verb.head.i
             and not any(c.dep_ in ("mark", "aux", "nsubj") for c in verb.children))
 
 
@@ -492,8 +493,11 @@ def comma_before(subject: Token, verb: Token) -> bool:
     if not (subject.i < verb.i and end + gap == verb.i and verb.doc[end + 1].text == ","):
         return False
     # ("Tip in the lentils, the tomatoes/nsubj and the stock, bring ...": the rest of a list of things)
+    # ("park/NN,nsubj on level ground, switch off the engine": a phrase opening the sentence that a
+    # comma parts from the verb is a command the tagger missed, no subject)
     return any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \
-        or subject.left_edge.i > verb.sent.start and verb.doc[subject.left_edge.i - 1].text == ","
+        or subject.left_edge.i > verb.sent.start and verb.doc[subject.left_edge.i - 1].text == "," \
+        or subject.left_edge.i == verb.sent.start and any(c.dep_ == "prep" for c in subject.children)
 
 
 def listed_as_subject(verb: Token, dobjs: list[Token]) -> Token | None:

@@ -366,3 +366,11 @@ def test_a_statement_spliced_on_behind_the_commands_is_read_apart(parse, text, e
 
 def test_a_spliced_statement_after_one_word_is_no_command(parse):
     assert parse("Yellow, hazy headlights can cut the light on the road by half.") == ()
+
+
+def test_a_first_command_the_parser_made_the_subject_of_the_next_is_read_behind_the_cue(parse):
+    """"park/NN,nsubj on level ground, switch off ...": no comma parts a subject from its verb, and
+    behind "Please" the parser hangs "park" on "switch" as an adverbial clause."""
+    assert _cores(parse("Park on level ground, switch off the engine and take the key out of the ignition.")) == [
+        ("park", (), frozenset({("on", ("ground",))})), ("switch_off", ("engine",), frozenset()),
+        ("take", ("key",), frozenset({("out_of", ("ignition",))}))]
