@@ -370,12 +370,13 @@ def _statement_cut(sent: Span, lex) -> tuple[int, int] | None:
     # (a statement: its verb is finite or has a modal, not a command whose list the parser cut
     # ("put the cabbage, the carrots and the onion/nsubj in a bowl, sprinkle/VBP the salt"); and
     # the first word is no label ("edit: ...")
-    finite = root.tag_ in ("VBZ", "VBD") or any(c.dep_ == "aux" and c.tag_ == "MD" for c in root.children)
+    finite = root.tag_ in ("VBZ", "VBD") or any(c.dep_ == "aux" and c.tag_ in ("MD", "VBZ", "VBP", "VBD")
+                                                for c in root.children)    # ("you don't have to stand on it")
     if not finite or first.i + 1 < len(sent.doc) and sent.doc[first.i + 1].text == ":":
         return None
     edge = subject.left_edge.i
     comma = sent.doc[edge - 1] if edge - 1 > first.i + 1 else None    # (not "Yellow, hazy headlights can ...")
-    if comma is None or comma.text != "," or root.i < edge or not first.is_ancestor(comma) and first.head.i != root.i:
+    if comma is None or comma.text != "," or root.i < edge:
         return None
     return comma.idx, sent.doc[edge].idx
 

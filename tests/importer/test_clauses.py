@@ -354,6 +354,8 @@ def test_them_that_no_thing_of_the_step_can_be_names_the_previous_steps_things()
       ("wear", ("glove",), frozenset())]),
     ("Shave after a hot shower or hold a wet washcloth on your face, the heat softens the stubble.",
      [("shave", (), frozenset()), ("hold", ("washcloth",), frozenset({("on", ("face",))}))]),
+    ("then tighten the pedals with the wrench, firm is enough, you dont have to stand on it",
+     [("tighten", ("pedal",), frozenset({("with", ("wrench",))}))]),
     # (a list the parser cut is no statement: "the onion/nsubj" is still put in the bowl)
     ("Put the cabbage, the carrots and the onion in your largest bowl, sprinkle the salt over them.",
      [("put", ("cabbage", "carrot", "onion"), frozenset({("in", ("bowl",))})), ("sprinkle", ("salt",))]),
