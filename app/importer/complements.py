@@ -27,6 +27,7 @@ SMALL_SUBJECTS = {"nsubj", "npadvmod", "compound"}    # "pat the chicken/npadvmo
 _QUESTION_MARKS = {"if", "whether"}
 _CHECKING = {"check", "test", "verify", "confirm"}    # verbs that find out whether what "that" says holds
 LETTING = frozenset({"let", "allow", "leave"})    # a causative that may drop its object: "allow to cool"
+CONTINUING = frozenset({"keep", "continue"})    # "keep stirring": keeping on, in the action the gerund names
 
 
 def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
@@ -63,6 +64,17 @@ def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
                  and not any(s.dep_ in ("nsubj", "nsubjpass") for s in c.children)), None)
 
 
+def continued(verb: Token, lemma: str) -> Token | None:
+    """"keep stirring for 2 minutes", "keep wrapping over the first layer": the gerund a verb of
+    continuing governs, neither with an object (the golds annotate the command as *keep*, its
+    action as the gerund's, its phrases as the command's)."""
+    if lemma not in CONTINUING or any(c.dep_ == "dobj" for c in verb.children):
+        return None
+    # ("keep stirring the sauce" stirs the sauce: a gerund with an object of its own is the command)
+    return next((c for c in verb.children if c.dep_ == "xcomp" and c.tag_ == "VBG" and c.i > verb.i
+                 and not any(g.dep_ == "dobj" for g in c.children)), None)
+
+
 def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Word | None:
     """The word the clause behind the object says of it (module docstring), or None."""
     if small is not None:
@@ -82,6 +94,9 @@ def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Wo
     let = let_clause(verb, lemma, lex)
     if let is not None:
         return Word(let.lower_, "VERB")
+    kept = continued(verb, lemma)
+    if kept is not None:
+        return Word(kept.lemma_.lower(), "VERB")
     asked = question(verb, lemma, lex)     # "check if they are done": tagged as its "if", a subordinator
     return Word(asked.lemma_.lower(), "SCONJ") if asked is not None else None
 

@@ -13,7 +13,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Callable
 
-from app.importer.complements import LETTING
+from app.importer.complements import CONTINUING, LETTING
 from app.importer.types import (ActionInstance, ImportFailure, Instr, Obj, ObjectInstance,
                                 SpatialRelation)
 
@@ -149,8 +149,10 @@ def complement_action(ontology, ins: Instr) -> str | None:
     from app.kb.wordnet import get_wordnet
 
     mapping = load_mapping()
+    # ("keep whisking": keeping on is the gerund's action, whatever kind of verb it is)
+    kept = ins.verb.lemma in CONTINUING and ins.complement.pos == "VERB"
     for sense in get_wordnet().synsets(ins.complement.lemma, "v")[:3]:
-        if sense.lexname() not in _COMPLEMENT_LEXNAMES:
+        if sense.lexname() not in _COMPLEMENT_LEXNAMES and not kept:
             continue
         for concept in mapping.concepts_for_synset(sense.name()):
             if ontology.has_class(concept) and ontology.is_action(concept) and concept not in _KEEPING_STILL:

@@ -234,7 +234,7 @@ class SemanticParser:
         measures += [c for c in verb.children if c.dep_ == "npadvmod" and S.dimension(c)]   # ("3 inches/npadvmod deep")
         b.quantities += [q for d in measures for q in Q.measure(d)]
         b.quantity_tokens |= {d.i for d in measures}    # (for the amount in the other unit, an aside)
-        let = C.let_clause(verb, lemma, self.lex) if small is None else None
+        let = (C.let_clause(verb, lemma, self.lex) or C.continued(verb, lemma)) if small is None else None
         prep_toks += [p for p in let.children if p.dep_ == "prep"] if let is not None else []   # "let stand for 5 minutes"
         b.gaps = S.gapped(verb, dobjs, prep_toks)   # "... and the plates in the bottom rack"
         b.skip = {g.i for g, _ in b.gaps}
@@ -503,7 +503,7 @@ class SemanticParser:
                     if obj is not None:
                         b.last_arg[1].append(obj)
         if not (b.objects or b.preps or b.time) and (b.idiom or any(
-                c.dep_ == "xcomp" and c.tag_ == "VBG" for c in verb.children)):
+                c.dep_ == "xcomp" and c.tag_ == "VBG" for c in verb.children) and C.continued(verb, b.lemma) is None):
             return None     # "keep in mind that ...", "consider adding ...": advice, not an action
         if not (b.objects or b.preps or b.time) and not self.lex.takes_clause(b.lemma.split("_")[0]) and any(
                 c.dep_ == "ccomp" and any(g.dep_ == "nsubj" and g.tag_ not in ("WP", "WDT") for g in c.children) and (c.tag_ in ("VBZ", "VBP", "VBD") or any(

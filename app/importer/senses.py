@@ -31,6 +31,7 @@ from dataclasses import replace
 
 from app.importer.lexicon import DIRECTIONS, PHYSICAL
 from app.importer.sense_context import ContextModel, context_words
+from app.importer.complements import CONTINUING
 from app.importer.sense_counts import COUNTS_PATH, STUFF, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
 
@@ -349,6 +350,12 @@ class SenseDisambiguator:
                 preps = tuple(self.prep(p, local, want_goal if self._is_goal(p) else ()) for p in ins.preps)
                 verb = self.verb(ins, objects, preps)
         preps = self._lift_instruments(tuple(p for p in preps if not self._no_place(p)))
+        if ins.verb.lemma in CONTINUING and ins.complement is not None and ins.complement.pos == "VERB":
+            # "keep whisking": the sense of keeping on ("continue"), the action of the whisking
+            acting = self.verb(replace(ins, verb=Word(ins.complement.lemma, "VERB")), objects, preps)
+            on = next((s.name() for s in self.wn.synsets(ins.verb.lemma, "v")
+                       if "continue" in s.lemma_names()), verb.synset)
+            verb = replace(verb, synset=on, concept=acting.concept)
         return replace(ins, verb=verb, objects=objects, preps=preps, action=verb.concept)
 
     def _lift_instruments(self, preps: tuple[Prep, ...]) -> tuple[Prep, ...]:

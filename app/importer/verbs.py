@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from spacy.tokens import Span, Token
 
+from app.importer import complements as C
 from app.importer import syntax as S
 from app.importer.lexicon import Lexicon
 
@@ -71,8 +72,8 @@ class VerbFinder:
             gerund = next((c for c in by.children if c.dep_ == "pcomp" and c.tag_ == "VBG"), None) if by else None
             if gerund is not None:
                 return gerund   # "start by removing the racks": the removing is the command
-        if lemma not in _CONTROL_VERBS or any(c.dep_ == "dobj" for c in verb.children):
-            return verb
+        if lemma not in _CONTROL_VERBS or any(c.dep_ == "dobj" for c in verb.children) or C.continued(verb, lemma):
+            return verb     # ("keep stirring" is keeping on: complements.py names its action)
         return to_verb(verb) or verb
 
     def find(self, start: Token, start_repaired: bool):

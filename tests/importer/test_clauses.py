@@ -376,3 +376,15 @@ def test_a_first_command_the_parser_made_the_subject_of_the_next_is_read_behind_
     assert _cores(parse("Park on level ground, switch off the engine and take the key out of the ignition.")) == [
         ("park", (), frozenset({("on", ("ground",))})), ("switch_off", ("engine",), frozenset()),
         ("take", ("key",), frozenset({("out_of", ("ignition",))}))]
+
+
+@pytest.mark.parametrize("text, action", [("Keep whisking for 30 seconds.", "Whisking"),
+                                          ("Keep stirring for 2 minutes.", "Stirring")])
+def test_keep_with_a_gerund_is_keeping_on_in_the_gerunds_action(text, action):
+    """As the golds annotate it: the verb *keep* in WordNet's sense of continuing, the action the
+    gerund names, the gerund's phrases the command's."""
+    from app.importer.service import import_text
+
+    (ins,) = import_text(text, "x").steps[0].instructions
+    assert (ins.verb.lemma, ins.verb.synset, ins.action) == ("keep", "continue.v.01", action)
+    assert ins.time is not None
