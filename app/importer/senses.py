@@ -29,9 +29,9 @@ import math
 import re
 from dataclasses import replace
 
+from app.importer.complements import CONTINUING
 from app.importer.lexicon import DIRECTIONS, PHYSICAL
 from app.importer.sense_context import ContextModel, context_words
-from app.importer.complements import CONTINUING
 from app.importer.sense_counts import COUNTS_PATH, STUFF, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
 
@@ -351,10 +351,11 @@ class SenseDisambiguator:
                 verb = self.verb(ins, objects, preps)
         preps = self._lift_instruments(tuple(p for p in preps if not self._no_place(p)))
         if ins.verb.lemma in CONTINUING and ins.complement is not None and ins.complement.pos == "VERB":
-            # "keep whisking": the sense of keeping on ("continue"), the action of the whisking
+            # "keep whisking": the sense of keeping on (the one "keep" and "continue" share), the
+            # action of the whisking
             acting = self.verb(replace(ins, verb=Word(ins.complement.lemma, "VERB")), objects, preps)
             on = next((s.name() for s in self.wn.synsets(ins.verb.lemma, "v")
-                       if "continue" in s.lemma_names()), verb.synset)
+                       if CONTINUING <= set(s.lemma_names())), verb.synset)
             verb = replace(verb, synset=on, concept=acting.concept)
         return replace(ins, verb=verb, objects=objects, preps=preps, action=verb.concept)
 
