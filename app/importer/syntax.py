@@ -416,6 +416,15 @@ def comma_splice(verb: Token) -> bool:
             and not any(c.dep_ == "aux" and c.tag_ == "MD" for c in verb.head.children))   # "the oil will ..., help"
 
 
+def _comma_cue(verb: Token) -> int | None:
+    """The index of the word right behind a comma (or semicolon) that opens the verb's clause, past
+    adverbs and a negation (", so carefully remove", ", but never snip", ", and don't press"), else None."""
+    j = verb.i - 1
+    while j > 0 and (verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so" or verb.doc[j].lower_ in ("do", "n't", "not")):
+        j -= 1
+    return j if j >= 1 and verb.doc[j - 1].text in (",", ";") else None
+
+
 def consequence_command(verb: Token, lex=None) -> bool:
     """ "Unpopped kernels can hurt your teeth, so remove them", "a drop of oil works even better,
     but keep it away from the fabric", "the angle should be 30 degrees, and don't press at all":
@@ -429,11 +438,9 @@ def consequence_command(verb: Token, lex=None) -> bool:
             or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark") or c.dep_ == "aux" and c.lower_ not in ("do", "does")
                    for c in verb.children):
         return False
-    j = verb.i - 1
-    while j > 0 and (verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so" or verb.doc[j].lower_ in ("do", "n't", "not")):
-        j -= 1      # ", so carefully remove", ", but never snip", ", and don't press"
-    cue = verb.doc[j].lower_
-    if j < 1 or verb.doc[j - 1].text not in (",", ";") or cue not in ("so", "but", "and", "or"):
+    j = _comma_cue(verb)
+    cue = verb.doc[j].lower_ if j is not None else None
+    if cue not in ("so", "but", "and", "or"):
         return False
     # (", and" / ", or" only behind a statement: "wash the lid, and dry it" is the command's own list)
     return cue in ("so", "but") or verb.head.tag_ in ("VBZ", "VBD", "MD") or any(
@@ -448,10 +455,8 @@ def consequence_root(verb: Token) -> bool:
     if verb.dep_ != "ROOT" or not base or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark", "aux") and c.lower_ not in ("do", "does")
                                               for c in verb.children):
         return False
-    j = verb.i - 1
-    while j > 0 and (verb.doc[j].pos_ == "ADV" and verb.doc[j].lower_ != "so" or verb.doc[j].lower_ in ("do", "n't", "not")):
-        j -= 1
-    return j >= 1 and verb.doc[j].lower_ in ("so", "but") and verb.doc[j - 1].text in (",", ";") and any(
+    j = _comma_cue(verb)
+    return j is not None and verb.doc[j].lower_ in ("so", "but") and any(
         c.dep_ in ("ccomp", "advcl") and c.i < j and any(g.dep_ in ("nsubj", "nsubjpass", "expl") for g in c.children)
         for c in verb.children)
 
