@@ -72,7 +72,7 @@ def continued(verb: Token, lemma: str) -> Token | None:
         return None
     # ("keep stirring the sauce" stirs the sauce: a gerund with an object of its own is the command)
     return next((c for c in verb.children if c.dep_ == "xcomp" and c.tag_ == "VBG" and c.i > verb.i
-                 and not any(g.dep_ == "dobj" for g in c.children)), None)
+                 and not any(g.dep_ == "dobj" and not S.how_often(g) for g in c.children)), None)
 
 
 def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Word | None:

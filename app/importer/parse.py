@@ -347,6 +347,7 @@ class SemanticParser:
         # ("mix in the flour a cup/dobj at a time": the flour, behind the particle the parser took
         # for a preposition, is the thing)
         dobjs = [d for d in dobjs if not (_at_a_time(d) and (len(dobjs) > 1 and d.i != dobjs[0].i or Q.unit_of(d) is not None))]
+        dobjs = [d for d in dobjs if not S.how_often(d)]     # "repeat this three times", "whisk the whole time"
         # "fold the top/dobj flap/dobj down": a word of position side by side with an object modifies it
         dobjs = [d for d in dobjs if not (d.lower_ in S.POSITIONS and any(e.i == d.i + 1 for e in dobjs))]
         if dobjs:   # "wipe the counter and the wall/conj<wipe behind the stove": a later item of the object list
@@ -429,7 +430,7 @@ class SemanticParser:
                      if d.dep_ in ("dobj", "nsubj") and any(w.lower_ in ("what", "which") for w in d.children)]
         if not dobjs:
             found = [c for c in verb.children if c.dep_ in ("npadvmod", "attr", "oprd", "appos", "dative")
-                     and c.pos_ in ("NOUN", "PROPN") and Q.duration(c) is None and verb.i < c.i < cut]
+                     and c.pos_ in ("NOUN", "PROPN") and Q.duration(c) is None and verb.i < c.i < cut and not S.how_often(c)]
             dobjs = [S.object_head(c, verb, self.lex) for c in found]
             # ("lay a napkin flat/appos on/prep<flat the table": the state's phrases are the verb's)
             prep_toks += [p for c, d in zip(found, dobjs) if d.i != c.i for p in c.children if p.dep_ == "prep"]

@@ -38,6 +38,7 @@ from app.importer.types import Instr, Obj, Prep, Word
 __all__ = ["COUNTS_PATH", "SenseCounts", "SenseDisambiguator", "train"]
 
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
+_SUPPORT_VERBS = frozenset({"have", "take", "give", "get", "make", "spend"})    # "have fun", "give it a try"
 _ABSTRACT = {"noun.act", "noun.event", "noun.feeling", "noun.cognition", "noun.time",
              "noun.motive"}    # what no robot can act on
 # a landmark of one of these kinds that names nothing of the household is no place: "check for
@@ -423,10 +424,13 @@ class SenseDisambiguator:
         lexname = self.wn.synset(ins.verb.candidates[0]).lexname()
         mapped = any(self._action_concept(c, ins.verb.lemma) for c in ins.verb.candidates[:3])
         bare = not (ins.objects or ins.preps or ins.time or ins.quantities)
-        if ins.objects and not ins.preps and all(self._abstract(o.noun.synset) and not self._household_thing(o.noun.concept)
+        if ins.objects and not ins.preps and ins.verb.lemma in _SUPPORT_VERBS and all(
+                self._abstract(o.noun.synset) and not self._household_thing(o.noun.concept)
                                                  and not self._touchable(o.noun.lemma) for o in ins.objects):
-            # "have fun cooking", "take your time": no action on no thing (a receipt is one, and so is
-            # a centerpiece, whose first sense is "the most important feature")
+            # "have fun cooking", "take your time": a support verb whose noun names no thing is no
+            # action (a receipt is one, and so is a centerpiece, whose first sense is "the most
+            # important feature"); other verbs act on what they name ("pick a calm moment", "repeat
+            # the treatment", "adjust the flavor", as the golds annotate them)
             return False
         if bare and ins.complement is not None and mapped:
             return True     # "check if the potatoes are done": what is checked is the clause

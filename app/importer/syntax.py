@@ -97,6 +97,15 @@ def heads_complex_preposition(tok: Token, lex: Lexicon) -> bool:
     return any(c.dep_ == "prep" and lex.complex_preposition(f"{tok.lower_} {c.lower_}") for c in tok.children)
 
 
+_TIME_COUNTS = frozenset({"whole", "entire", "every", "each", "same", "more", "few", "several", "many", "first", "next", "last"})
+
+
+def how_often(tok: Token) -> bool:
+    """"Three times", "two or three more times", "the whole time": how often or how long, no thing."""
+    return tok.lemma_.lower() == "time" and any(
+        c.dep_ in ("nummod", "amod", "det", "advmod") and (c.like_num or c.lower_ in _TIME_COUNTS) for c in tok.children)
+
+
 def clause_initial(tok: Token) -> bool:
     """``tok`` opens its sentence but for discourse openers ("Next, lay ...", "Then put ...")."""
     return all(t.pos_ in ("ADV", "PUNCT", "CCONJ", "INTJ") for t in tok.sent[: tok.i - tok.sent.start])

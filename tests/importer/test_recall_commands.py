@@ -101,6 +101,28 @@ def test_an_abstract_object_still_makes_no_command(importer):
     assert _commands(importer, "Take your time.") == ()
 
 
+@pytest.mark.parametrize("text, lemma, things", [
+    ("Choose a quiet moment for the cat.", "choose", ["moment"]),
+    ("Repeat the whole treatment with fresh vinegar.", "repeat", ["treatment"]),
+    ("Adjust the seasoning to your liking.", "adjust", ["seasoning"]),
+])
+def test_a_verb_that_is_no_support_verb_acts_on_an_abstract_object(importer, text, lemma, things):
+    """Only a support verb ("have fun", "take your time") makes no action of a noun that names no
+    thing; the golds annotate "pick a calm moment" or "repeat the treatment" as commands."""
+    (ins,) = _commands(importer, text)
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects]) == (lemma, things)
+
+
+@pytest.mark.parametrize("text, lemma", [
+    ("Repeat this two or three more times.", "repeat"),
+    ("Rinse four times.", "rinse"),
+    ("Keep stirring the whole time.", "keep"),
+])
+def test_how_often_or_how_long_is_no_object(importer, text, lemma):
+    (ins,) = _commands(importer, text)
+    assert (ins.verb.lemma, ins.objects) == (lemma, ())
+
+
 @pytest.mark.parametrize("text", ["Treat yourself to a slice of cake.", "Give yourself a pat on the back."])
 def test_the_reader_as_the_object_makes_no_robot_command(importer, text):
     assert _commands(importer, text) == ()
