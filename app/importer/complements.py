@@ -45,6 +45,14 @@ def _right_behind(verb: Token, subject: Token) -> bool:
     return all(t.pos_ == "DET" for t in verb.doc[verb.i + 1:subject.left_edge.i]) and subject.left_edge.i > verb.i
 
 
+def let_go(verb: Token, lemma: str) -> Token | None:
+    """"Don't let go yet", "let go of the rope": the "go" of WordNet's *let go* (release), which
+    lets no thing go anywhere."""
+    if lemma != "let" or any(c.dep_ == "dobj" for c in verb.children):
+        return None
+    return next((c for c in verb.children if c.dep_ in ("xcomp", "ccomp") and c.lower_ == "go" and c.i == verb.i + 1), None)
+
+
 def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
     """"allow to stand for 15 minutes", "leave to marinate": the verb of what a causative with no
     object lets happen (to the thing in view); "leave the filters to soak": of what it lets happen

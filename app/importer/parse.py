@@ -157,6 +157,8 @@ class SemanticParser:
                      built: list[_Instr], ante: Obj | None, where: Callable[[int], int]) -> _Instr | None:
         base_form = repaired or (verb.tag_ in ("VBD", "VBN") and S.clause_initial(verb))
         lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
+        go = C.let_go(verb, lemma)
+        lemma = "let_go" if go is not None else lemma
         # a particle follows the verb or its object ("place it in the basket with the handles down/prt" has none)
         # ("keep it away/advmod from the edge": the head of a complex preposition is none)
         particles = [c for c in verb.children if (c.dep_ == "prt" or c.dep_ == "advmod" and c.lower_ in S.PARTICLE_ADVERBS)
@@ -199,6 +201,7 @@ class SemanticParser:
                 loose = prt.lower_
         prep_toks = [c for c in verb.children if (c.dep_ == "prep" or (c.dep_ == "dative" and c.pos_ == "ADP"))
                      and all(c.i != p.i for p in particles)]    # "bring to a boil": "to" taken for a dative
+        prep_toks += [c for c in go.children if c.dep_ == "prep"] if go is not None else []     # ("let go of the rope")
         # "pull the stopper straight up and out/conj<up of the drain": a phrase coordinated with an adverb
         prep_toks += [g for c in verb.children if c.dep_ in ("advmod", "prt") for g in c.children
                       if g.dep_ == "conj" and g.pos_ == "ADP" and any(x.dep_ in ("prep", "pobj") for x in g.children)]
@@ -399,6 +402,7 @@ class SemanticParser:
                         p.lower_ == "in" and p.i == verb.i + 1 and pobjs and self.lex.phrasal(phrasal)
                         and not self.lex.takes_place(lemma)) or (
                         p.lower_ == "for" and self.lex.has_verb(phrasal) and self.lex.seeks(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
+                        or (p.lower_ == "of" and "_" in lemma and self.lex.has_verb(phrasal)) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff) or coat:
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a

@@ -26,6 +26,16 @@ def test_particles(parse, text, expected):
     assert _core(ins) == expected
 
 
+@pytest.mark.parametrize("text, expected", [
+    ("Hold the string taut and don't let go until it is tied.", [("hold", ("string",)), ("let_go", ())]),
+    ("Let go of the handle and step aside.", [("let_go_of", ("handle",)), ("step", ())]),
+])
+def test_let_go_is_one_verb_and_its_conjunct_a_command(parse, text, expected):
+    """WordNet's *let go (of)* releases; no "go" is let happen, and the verb coordinated with the
+    "go" is the next command."""
+    assert [_core(i)[:2] for i in parse(text)] == expected
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
