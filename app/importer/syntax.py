@@ -106,6 +106,11 @@ def how_often(tok: Token) -> bool:
         c.dep_ in ("nummod", "amod", "det", "advmod") and (c.like_num or c.lower_ in _TIME_COUNTS) for c in tok.children)
 
 
+def then_before(tok: Token) -> bool:
+    """"..., then lay it flat": the verb's own "then" stands right before it."""
+    return tok.i > 0 and tok.doc[tok.i - 1].lower_ == "then" and tok.doc[tok.i - 1].head.i == tok.i
+
+
 def clause_initial(tok: Token) -> bool:
     """``tok`` opens its sentence but for discourse openers ("Next, lay ...", "Then put ...")."""
     return all(t.pos_ in ("ADV", "PUNCT", "CCONJ", "INTJ") for t in tok.sent[: tok.i - tok.sent.start])

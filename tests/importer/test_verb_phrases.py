@@ -36,6 +36,16 @@ def test_let_go_is_one_verb_and_its_conjunct_a_command(parse, text, expected):
     assert [_core(i)[:2] for i in parse(text)] == expected
 
 
+@pytest.mark.parametrize("text, objects", [
+    ("Brush the dog to loosen the old hair, then lay a towel under him.", [("dog",), ("towel",)]),
+    ("Sweep the porch to clear the leaves, then lay the mat back down in front of the door.", [("porch",), ("mat",)]),
+])
+def test_behind_then_a_past_spelled_like_a_base_form_is_the_next_command(parse, text, objects):
+    """The parser made "lay" the past of "lie" and the root; behind its own "then" it is laying."""
+    instructions = parse(text)
+    assert [_core(i)[1] for i in instructions] == objects and _core(instructions[1])[0].startswith("lay")
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
