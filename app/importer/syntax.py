@@ -106,6 +106,16 @@ def how_often(tok: Token) -> bool:
         c.dep_ in ("nummod", "amod", "det", "advmod") and (c.like_num or c.lower_ in _TIME_COUNTS) for c in tok.children)
 
 
+def clause_behind_comma(verb: Token) -> bool:
+    """", and clip or pin the edges": behind a comma and a conjunction, a verb with an object of its
+    own or of the verb coordinated with it opens a clause."""
+    doc = verb.doc
+    if verb.i < 2 or doc[verb.i - 1].dep_ != "cc" or doc[verb.i - 2].text != ",":
+        return False
+    return any(c.dep_ == "dobj" for c in verb.children) or any(
+        c.dep_ == "conj" and c.pos_ == "VERB" and any(g.dep_ == "dobj" for g in c.children) for c in verb.children)
+
+
 def then_before(tok: Token) -> bool:
     """"..., then lay it flat": the verb's own "then" stands right before it."""
     return tok.i > 0 and tok.doc[tok.i - 1].lower_ == "then" and tok.doc[tok.i - 1].head.i == tok.i

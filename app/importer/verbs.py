@@ -127,7 +127,8 @@ class VerbFinder:
                 # a verb the parser coordinated with a noun of this phrase: "slice in half, quarters, or leave"
                 queue.extend((d, False) for d in tok.subtree if d.dep_ == "conj" and d.pos_ == "VERB"
                              and (d.head.pos_ in ("NOUN", "PROPN") and not S.inside_clause(d.head, tok)
-                                  and not self.lex.same_kind(d, d.head)     # "glass and mirror/VBP cleaner"
+                                  and (not self.lex.same_kind(d, d.head)     # "glass and mirror/VBP cleaner"
+                                       or S.clause_behind_comma(d))   # ("with the back facing you, and clip or pin the edges")
                                   or S.to_taste(d.head)))   # "season with salt to taste/VB and serve/conj hot"
                 # "wring out the towel until it stops and lay/conj<stops it flat", "fold shirts that
                 # crease and lay/conj<crease them flat": a verb with an object of its own, coordinated

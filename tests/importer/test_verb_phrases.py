@@ -46,6 +46,13 @@ def test_behind_then_a_past_spelled_like_a_base_form_is_the_next_command(parse, 
     assert [_core(i)[1] for i in instructions] == objects and _core(instructions[1])[0].startswith("lay")
 
 
+def test_behind_a_comma_and_a_conjunction_verbs_with_an_object_are_commands_though_they_could_be_nouns(parse):
+    """The parser coordinated "clip" with the noun "back" ("clip" and "back" are both artifacts in
+    WordNet); a comma, "and", and the object of "clip or pin" make them commands."""
+    text = "Drape the quilt over the rail with the back facing you, and clip or pin the corners if it is breezy."
+    assert [_core(i)[:2] for i in parse(text)] == [("drape", ("quilt",)), ("clip", ("corner",)), ("pin", ("corner",))]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
