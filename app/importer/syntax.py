@@ -901,8 +901,11 @@ def command_in_clause(d: Token, command: Token, lex) -> bool:
     back = head.dep_ == "relcl" and any(c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in d.children)
     if not back and not (comma and j < d.i - 1) and any(c.dep_ == "nsubj" and c.lower_ in ("you", "we", "i") for c in head.children):
         return False    # "if you treat them gently and keep them dry": the reader's, in the same clause
-    if not comma and (any(c.dep_ == "mark" and c.lower_ in _REASONS for c in head.children)
-                                       or any(c.dep_ == "aux" and c.tag_ == "MD" for c in head.children)):
+    # ("as soon as the cycle ends/VBZ and shake/VB each one": a base form shares no subject of a
+    # verb that agrees with "it", so the clause has ended)
+    agrees = head.tag_ == "VBZ" and d.tag_ == "VB" and not any(c.dep_ == "aux" for c in head.children)
+    if not comma and not agrees and (any(c.dep_ == "mark" and c.lower_ in _REASONS for c in head.children)
+                                     or any(c.dep_ == "aux" and c.tag_ == "MD" for c in head.children)):
         return False    # "because it can soak into the wall and swell the wood": the reason goes on
     return head.pos_ in ("VERB", "AUX", "ADJ") and head.dep_ in ("advcl", "relcl", "ccomp", "acl") \
         and not inside_clause(head.head, command) and head.head.i in (command.i, *(t.i for t in command.subtree))

@@ -53,6 +53,16 @@ def test_behind_a_comma_and_a_conjunction_verbs_with_an_object_are_commands_thou
     assert [_core(i)[:2] for i in parse(text)] == [("drape", ("quilt",)), ("clip", ("corner",)), ("pin", ("corner",))]
 
 
+@pytest.mark.parametrize("text, second", [
+    ("Take the towels out as soon as the cycle ends and shake each one hard over the tub.", ("shake", ("towel",))),
+    ("Take the mats out as soon as the program ends and hang each one over the rail.", ("hang", ("mat",))),
+])
+def test_a_base_form_behind_a_verb_that_agrees_with_it_ends_the_clause(parse, text, second):
+    """"as soon as the cycle ends and shake ...": "shake" cannot share the subject of "ends", so it
+    is the next command, not more of the time clause."""
+    assert [_core(i)[:2] for i in parse(text)][1:] == [second]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
