@@ -155,7 +155,7 @@ class SemanticParser:
 
     def _instruction(self, verb: Token, repaired: bool, forced_object: Token | None,
                      built: list[_Instr], ante: Obj | None, where: Callable[[int], int]) -> _Instr | None:
-        base_form = repaired or (verb.tag_ in ("VBD", "VBN") and (S.clause_initial(verb) or S.then_before(verb)))
+        base_form = repaired or (verb.tag_ in ("VBD", "VBN") and (S.clause_initial(verb) or S.past_read_for_base(verb)))
         lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
         go = C.let_go(verb, lemma)
         lemma = "let_go" if go is not None else lemma

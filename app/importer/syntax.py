@@ -116,9 +116,13 @@ def clause_behind_comma(verb: Token) -> bool:
         c.dep_ == "conj" and c.pos_ == "VERB" and any(g.dep_ == "dobj" for g in c.children) for c in verb.children)
 
 
-def then_before(tok: Token) -> bool:
-    """"..., then lay it flat": the verb's own "then" stands right before it."""
-    return tok.i > 0 and tok.doc[tok.i - 1].lower_ == "then" and tok.doc[tok.i - 1].head.i == tok.i
+def past_read_for_base(tok: Token) -> bool:
+    """"..., then lay/VBD it flat", "mow the grass, lay/VBD/ROOT the cardboard over it": a past
+    behind its own "then", or a root past with no subject, is a base form the tagger misread."""
+    if tok.i > 0 and tok.doc[tok.i - 1].lower_ == "then" and tok.doc[tok.i - 1].head.i == tok.i:
+        return True
+    return tok.dep_ == "ROOT" and tok.tag_ == "VBD" and not any(
+        c.dep_ in ("nsubj", "nsubjpass", "expl", "csubj") for c in tok.children)
 
 
 def clause_initial(tok: Token) -> bool:

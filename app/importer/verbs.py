@@ -170,6 +170,6 @@ class VerbFinder:
             return False
         # "put", "cut", "spread": past forms spelled like the base form are read as imperatives, and
         # so is a sentence-initial base form the tagger took for a past ("Lay" as the past of "lie")
-        # (", then lay/VBD it back down": behind "then" a base form, whatever the tagger says)
+        # (", then lay/VBD it back down": a base form, whatever the tagger says)
         return repaired or tok.tag_ in ("VB", "VBP") or (allow_be and tok.tag_ == "VB") or (tok.tag_ in ("VBD", "VBN") and (
-            tok.lower_ == tok.lemma_.lower() or (S.clause_initial(tok) or S.then_before(tok)) and self.lex.is_base_verb(tok.lower_)))
+            tok.lower_ == tok.lemma_.lower() or (S.clause_initial(tok) or S.past_read_for_base(tok)) and self.lex.is_base_verb(tok.lower_)))

@@ -63,6 +63,13 @@ def test_a_base_form_behind_a_verb_that_agrees_with_it_ends_the_clause(parse, te
     assert [_core(i)[:2] for i in parse(text)][1:] == [second]
 
 
+def test_a_root_past_with_no_subject_is_a_command_in_its_base_form(parse):
+    """The parser made "lay" the root, the past of "lie", with no subject: it is laying, and the
+    command before it and the one coordinated with it stay."""
+    instructions = parse("Rake the soil as flat as you can, lay the fabric over it and pin it with stakes.")
+    assert [_core(i)[:2] for i in instructions] == [("rake", ("soil",)), ("lay", ("fabric",)), ("pin", ("fabric",))]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
