@@ -41,13 +41,13 @@ class VerbFinder:
         if first.head.dep_ == "ROOT" and first.dep_ in ("amod", "compound", "nmod", "punct", "dep") \
                 and first.head.pos_ in ("NOUN", "PROPN") and first.i < first.head.i:
             return first, first.head, True
-        if first.tag_ == "VB" and first.dep_ == "advcl" and first.head.dep_ == "ROOT" and first.i < first.head.i \
+        if first.tag_ == "VB" and first.dep_ in ("advcl", "ccomp") and first.head.dep_ == "ROOT" and first.i < first.head.i \
                 and not any(c.dep_ in ("mark", "aux", "nsubj") for c in first.children) \
                 and not self._is_imperative(first.head, False):
             # a clause that opens with a bare base-form verb and no subordinator is the command; the
             # parser made it subordinate to a later noun of its object list ("Dust the shelves, the
             # TV/ROOT stand and the lamps": a further object) or to a result clause ("Leave the
-            # butter out, so it's/ROOT soft")
+            # butter out, so it's/ROOT soft", "turn/ccomp the oven off ..., so they dry/ROOT")
             noun = first.head if first.head.pos_ in ("NOUN", "PROPN") else None
             return first, noun, False
         return sent.root, None, False

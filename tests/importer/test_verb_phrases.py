@@ -70,6 +70,14 @@ def test_a_root_past_with_no_subject_is_a_command_in_its_base_form(parse):
     assert [_core(i)[:2] for i in instructions] == [("rake", ("soil",)), ("lay", ("fabric",)), ("pin", ("fabric",))]
 
 
+def test_commands_the_parser_hung_as_a_clause_below_a_result_statement_stay(parse):
+    """"Switch/ccomp the oven off and leave ..., so they dry/ROOT out": the statement behind "so" is
+    the root, the commands before it are still commands."""
+    text = ("Let them cool in the oven. Switch the oven off and leave the tray inside for another hour "
+            "with the door shut, so they dry out without cracking.")
+    assert [_core(i)[:2] for i in parse(text)][1:] == [("switch_off", ("oven",)), ("leave", ("tray",))]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
