@@ -520,8 +520,8 @@ def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""
     end = subject.right_edge.i - (subject.right_edge.text == ",")    # (the comma may hang on the subject)
-    # (", then pour ...": "then" may stand between the comma and the verb)
-    gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ == "then" else 2
+    # (", then pour ...", "... in cuts, so wear gloves": "then" or "so" may stand between the comma and the verb)
+    gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ in ("then", "so") else 2
     # (a subject whose subtree runs past the verb, in a broken parse, ends in no comma before it)
     if not (subject.i < verb.i and end + gap == verb.i and verb.doc[end + 1].text == ","):
         return False

@@ -78,6 +78,16 @@ def test_commands_the_parser_hung_as_a_clause_below_a_result_statement_stay(pars
     assert [_core(i)[:2] for i in parse(text)][1:] == [("switch_off", ("oven",)), ("leave", ("tray",))]
 
 
+@pytest.mark.parametrize("text, expected", [
+    ("Lemon juice stings in cuts and scrapes, so wear gloves while you squeeze them.", ("wear", ("glove",))),
+    ("Chili oil burns in cuts and eyes, so wash your hands after chopping.", ("wash", ("hand",))),
+])
+def test_a_subject_parted_from_the_verb_by_comma_so_is_the_statement_s(parse, text, expected):
+    """The parser made the statement's noun ("stings", "burns") the subject of the command behind
+    ", so"; no subject stands before its verb's ", so"."""
+    assert [_core(i)[:2] for i in parse(text)] == [expected]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
