@@ -202,7 +202,10 @@ class Resolver:
         sent = pronoun.sent
         first = next((t for t in sent if t.lower_ == pronoun.lower_), pronoun)
         seen = {c.objs[0].noun.lemma for c in found if len(c.objs) == 1}
-        named = list(self.named(pronoun.doc[sent.start: min(first.i, b.verb.i)]))
+        # (and the statements of the step before it: "Leftover waffles freeze well; cool them ...")
+        said = [t for st in pronoun.doc.sents if st.end <= sent.start and not any(
+            x.verb.doc is pronoun.doc and st.start <= x.verb.i < st.end for x in b.earlier) for t in st]
+        named = list(self.named(said + list(pronoun.doc[sent.start: min(first.i, b.verb.i)])))
         by_token = {t.i: o for t, o in named}
         for t, o in named:
             if o.noun.lemma not in seen:

@@ -58,6 +58,17 @@ def test_a_leading_clause_is_nearer_than_the_previous_step(parser):
     assert _referent(parser, "If you want cheese, sprinkle it over the pasta.", before.antecedent) == [("cheese", True)]
 
 
+@pytest.mark.parametrize("text", [
+    "Leftover pancakes keep well; wrap them in foil and chill them.",
+    "Leftover dumplings freeze well. Spread them on a tray and freeze them.",
+])
+def test_a_statement_before_the_command_names_a_thing_in_view(parser, text):
+    """The statement's subject is nearer than the lid the step before acted on."""
+    before = parser.parse_step("Close the lid.")
+    assert _referent(parser, text, before.antecedent, at=0) == _referent(parser, text, before.antecedent) != []
+    assert _referent(parser, text, before.antecedent)[0][0] in ("pancake", "dumpling")
+
+
 def test_the_previous_step_is_the_candidate_when_the_step_names_nothing(parser):
     before = parser.parse_step("Wash the apples in the sink.")
     assert _referent(parser, "Dry them with a towel.", before.antecedent) == [("apple", True)]
