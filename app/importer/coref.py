@@ -62,9 +62,9 @@ _SPREADING = frozenset({"spread", "pour", "drizzle", "brush", "spoon", "smear", 
 W_NUMBER = 3.0      # "it" for a plural or a group, "them" for a singular
 W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
-ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "landmark": 0.0, "member": 0.0,
+ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "named_place": 0.5, "landmark": 0.0, "member": 0.0,
         "topic": -0.3}     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
-_NAMED = frozenset({"named", "subject", "introduced"})    # roles of words named outside the commands
+_NAMED = frozenset({"named", "named_place", "subject", "introduced"})    # roles of words named outside the commands
 TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named one)
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
 W_AVOID = 2.0       # ... or avoids a kind it is
@@ -212,7 +212,10 @@ class Resolver:
                 seen.add(o.noun.lemma)
                 age = sum(1 for x in b.earlier if x.verb.doc is pronoun.doc and x.verb.i > t.i)
                 head = S.coordination_head(t)
-                role = "subject" if head.dep_ in ("nsubj", "nsubjpass") else "introduced" if _introduced(head) else "named"
+                # (a place named there is less salient than a thing: "unroll the mat on the floor ..., don't
+                # soak it"; not what "for" or "of" names: "for an over-easy egg, flip it")
+                role = "subject" if head.dep_ in ("nsubj", "nsubjpass") else "introduced" if _introduced(head) \
+                    else "named_place" if head.dep_ == "pobj" and head.head.lower_ in S.SPATIAL_PREPS else "named"
                 listed = [by_token[c.i] for c in S.coordinated(head) if c.i in by_token]
                 if t.i == head.i and len(listed) > 1:
                     # "if the wood has cracks or holes, fill them": the things named together

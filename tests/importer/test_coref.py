@@ -69,6 +69,15 @@ def test_a_statement_before_the_command_names_a_thing_in_view(parser, text):
     assert _referent(parser, text, before.antecedent)[0][0] in ("pancake", "dumpling")
 
 
+def test_a_place_named_in_a_command_not_yet_read_is_less_likely_than_its_thing(parser):
+    """The parser made the closing "don't soak it" the root, so the commands before it are not
+    built when its pronoun is resolved; of the words they name, the mat is a thing, the deck a place
+    (what "for" names is no place: "For a runny egg, flip it")."""
+    before = parser.parse_step("Close the lid.")
+    assert _referent(parser, "unroll the mat on the deck and spray it lightly, don't soak it", before.antecedent) \
+        == [("mat", True)]
+
+
 def test_the_previous_step_is_the_candidate_when_the_step_names_nothing(parser):
     before = parser.parse_step("Wash the apples in the sink.")
     assert _referent(parser, "Dry them with a towel.", before.antecedent) == [("apple", True)]
