@@ -43,6 +43,8 @@ _PARTICLE_PREPS = {"on", "off"}     # "turn on the stove": a particle the parser
 _INSIDE = frozenset({"in", "into", "inside"})    # "into a glass of coffee": the glass
 _SOME_STUFF = frozenset({"the", "more", "little", "extra", "some", "enough"})    # "stir in a little more sugar"
 _BARE_PARTICLES = {"off", "down", "up", "out"}     # "dry off the glasses"; but "walk down the hall"
+_REDOING = frozenset({"repeat", "do", "redo"})
+_WHAT_WAS_DONE = frozenset({"it", "this", "that", "same"})
 _READER_SELF = {"yourself", "yourselves"}    # "treat yourself": the reader is no thing the robot acts on
 
 
@@ -265,6 +267,8 @@ class SemanticParser:
                     continue        # "store it indoors": where, not what
                 if tok.lower_ in phrase_words()["quantifiers"] and not any(c.dep_ == "prep" for c in tok.children):
                     continue        # "don't sand off too much": how much, no thing
+                if b.lemma in _REDOING and tok.lower_ in _WHAT_WAS_DONE:
+                    continue        # "repeat this", "do it again", "do the same on the back": the action again
                 for obj, qtoks in self.objects.build_all(tok, b, ante):
                     if b.objects and not obj.coref and obj.noun.lemma in phrase_words()["extents"]:
                         continue    # "loosen the bolt a few turns": how far, no second thing

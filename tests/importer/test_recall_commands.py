@@ -287,3 +287,15 @@ def test_an_opening_command_before_a_comma_and_a_next_command_tagged_as_a_past_i
     instructions, _ = importer.instructions("Quarter the onion, cut out the root and slice the rest into thin strips.")
     assert [i.verb.lemma for i in instructions] == ["quarter", "cut_out", "slice"]
     assert [o.noun.lemma for o in instructions[0].objects] == ["onion"]
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Fold the corner in. Repeat this on the other three corners.", [("on", ["corner"])]),
+    ("Wipe the left lens. Do the same on the right one.", [("on", ["lens"])]),
+    ("Knot the ends. Do it again.", []),
+])
+def test_what_is_done_again_is_no_thing(importer, text, preps):
+    """"Repeat this", "do the same", "do it again" name the action done before, not a thing: the
+    golds annotate no object, only the phrase that says where it is done again."""
+    ins = _commands(importer, text)[-1]
+    assert ins.objects == () and [(p.word, [o.noun.lemma for o in p.objects]) for p in ins.preps] == preps
