@@ -426,6 +426,19 @@ def after_verb_or_object(verb: Token, tok: Token) -> bool:
     return tok.i > verb.i and all(i in objects or verb.doc[i].lower_ in PARTICLE_ADVERBS for i in range(verb.i + 1, tok.i))
 
 
+def after_participle(verb: Token, participle: Token) -> bool:
+    """A base-form verb with no subject of its own behind a comma (and "then"), below a participle
+    clause: "saving the juice, then cut the pepper" (a participle's own list has no base form)."""
+    base = verb.tag_ == "VB" or verb.tag_ in ("VBD", "VBN") and verb.lower_ == verb.lemma_.lower()
+    if verb.i < participle.i or verb.dep_ not in ("dep", "conj", "parataxis", "advcl", "ccomp") or not base \
+            or any(c.dep_ in ("nsubj", "nsubjpass", "aux", "mark", "expl") and c.lower_ not in ("do", "n't") for c in verb.children):
+        return False
+    j = verb.i - 1
+    while j > participle.i and (verb.doc[j].lower_ in ("then", "never", "n't", "do", "not") or verb.doc[j].pos_ == "ADV"):
+        j -= 1
+    return verb.doc[j].text == ","
+
+
 def new_clause(verb: Token) -> bool:
     """A verb the parser hung as ``dep`` starts a clause of its own only behind a punctuation mark, a
     conjunction, "then" or a removed parenthetical ("it is done; serve it"), not in "this helps the

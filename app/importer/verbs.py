@@ -124,6 +124,10 @@ class VerbFinder:
                     elif child.dep_ == "advmod" and imperative:
                         queue.extend(self._verb_like(child)[1:] if child.pos_ == "VERB" else self._verb_like(child))
             if imperative:
+                # "..., saving the juice, then cut/dep<saving the pepper", "overlapping them like tiles,
+                # season/conj<overlapping them": the next command, hung below the command's participle
+                queue.extend((g, False) for c in tok.children if c.tag_ == "VBG" and c.i > tok.i
+                             and c.dep_ in ("advcl", "xcomp", "conj") for g in c.children if S.after_participle(g, c))
                 # a verb the parser coordinated with a noun of this phrase: "slice in half, quarters, or leave"
                 queue.extend((d, False) for d in tok.subtree if d.dep_ == "conj" and d.pos_ == "VERB"
                              and (d.head.pos_ in ("NOUN", "PROPN") and not S.inside_clause(d.head, tok)

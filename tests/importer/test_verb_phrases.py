@@ -88,6 +88,13 @@ def test_a_subject_parted_from_the_verb_by_comma_so_is_the_statement_s(parse, te
     assert [_core(i)[:2] for i in parse(text)] == [expected]
 
 
+def test_commands_hung_below_a_participle_behind_its_comma_are_commands(parse):
+    """", saving the juice, then cut/dep<saving the leek ...": the participle is no command, the verbs
+    behind its comma are."""
+    text = "Meanwhile, peel the pears and chop them roughly, saving the juice, then cut the leek into rings and slice the onion thinly."
+    assert [_core(i)[:2] for i in parse(text)] == [("peel", ("pear",)), ("chop", ("pear",)), ("cut", ("leek",)), ("slice", ("onion",))]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
