@@ -130,7 +130,7 @@ class VerbFinder:
                              and c.dep_ in ("advcl", "xcomp", "conj") for g in c.children if S.after_participle(g, c))
                 # a verb the parser coordinated with a noun of this phrase: "slice in half, quarters, or leave"
                 queue.extend((d, False) for d in tok.subtree if d.dep_ == "conj" and d.pos_ == "VERB"
-                             and (d.head.pos_ in ("NOUN", "PROPN") and not S.inside_clause(d.head, tok)
+                             and (d.head.pos_ in ("NOUN", "PROPN", "NUM") and not S.inside_clause(d.head, tok)
                                   and (not self.lex.same_kind(d, d.head)     # "glass and mirror/VBP cleaner"
                                        or S.clause_behind_comma(d))   # ("with the back facing you, and clip or pin the edges")
                                   or S.to_taste(d.head)))   # "season with salt to taste/VB and serve/conj hot"

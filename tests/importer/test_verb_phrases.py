@@ -95,6 +95,12 @@ def test_commands_hung_below_a_participle_behind_its_comma_are_commands(parse):
     assert [_core(i)[:2] for i in parse(text)] == [("peel", ("pear",)), ("chop", ("pear",)), ("cut", ("leek",)), ("slice", ("onion",))]
 
 
+def test_a_command_the_parser_coordinated_with_a_number_is_a_command(parse):
+    """"..., one/NUM on top of the other ..., and smooth/conj<one out the creases"."""
+    text = "Lay the two sheets on a large bed or a clean floor, one on top of the other with the wrong sides together, and smooth out the creases."
+    assert [_core(i)[:2] for i in parse(text)] == [("lay", ("sheet",)), ("smooth", ("crease",))]
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
