@@ -97,6 +97,9 @@ _REASON = re.compile(r"(?i),\s*because\b[^.;:!?()]*?(?=,\s*(?:and|then)\b|[.;:!?
 
 
 _OPTIONAL = re.compile(r"(?i),\s*if\s+(?:you\s+(?:like|wish|want|prefer)|desired|needed|necessary|preferred)\s*,")
+# "line it with cheesecloth if you have some and ladle ...": whether the reader owns the thing, no clause
+# the next command belongs to
+_IF_OWNED = re.compile(r"(?i),?\s+if\s+you\s+have\s+(?:one|some|any|it|them)(?=\s+(?:and|or|then)\b|\s*[,.;:!?)]|\s*$)")
 
 
 def _blank_alternatives(text: str, lex) -> tuple[str, list[int]]:
@@ -120,7 +123,7 @@ def _blank_alternatives(text: str, lex) -> tuple[str, list[int]]:
         out = out[:m.start()] + end + " " * (m.end() - m.start() - 1) + out[m.end():]
         where.append(m.start() + 1)
     # "stir in the salt and, if you like, a teaspoon of honey": an aside that leaves the list whole
-    for m in _OPTIONAL.finditer(out):
+    for m in [*_OPTIONAL.finditer(out), *_IF_OWNED.finditer(out)]:
         out = out[:m.start()] + " " * (m.end() - m.start()) + out[m.end():]
         where.append(m.start() + 1)
     return out, where

@@ -388,3 +388,9 @@ def test_keep_with_a_gerund_is_keeping_on_in_the_gerunds_action(text, action):
     (ins,) = import_text(text, "x").steps[0].instructions
     assert (ins.verb.lemma, ins.verb.synset, ins.action) == ("keep", "continue.v.01", action)
     assert ins.time is not None
+
+
+def test_whether_the_reader_owns_a_thing_leaves_the_list_of_commands_whole(parse):
+    """"... if you have one and pour ...": the owning clause is no clause the next command is part of."""
+    text = "Set the colander over a bowl, line it with a paper towel if you have one and pour the yogurt into the colander."
+    assert [c[0] for c in map(_core, parse(text))] == ["set", "line", "pour"]
