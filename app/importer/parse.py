@@ -213,7 +213,7 @@ class SemanticParser:
         dobjs += [rest] if rest is not None else []     # "put the cabbage, the carrots and the onion in ..."
         # "spread mulch 2 inches/dobj (5 cm) deep around/prep<inches the base": a measure behind the
         # object says how deep, an amount; its phrases are the verb's
-        measures = [d for d in dobjs[1:] if S.dimension(d) or S.target_measure(d)]
+        measures = [d for d in dobjs[1:] if S.dimension(d) or S.target_measure(d) or S.distance_measure(d)]
         dobjs = [d for d in dobjs if d not in measures]
         prep_toks += [p for d in measures for p in d.children if p.dep_ == "prep" and p.lower_ != "of"]
         # "take the doormat outside": a direction the thing goes, a particle of the verb's use
@@ -355,6 +355,8 @@ class SemanticParser:
         # for a preposition, is the thing)
         dobjs = [d for d in dobjs if not (_at_a_time(d) and (len(dobjs) > 1 and d.i != dobjs[0].i or Q.unit_of(d) is not None))]
         dobjs = [d for d in dobjs if not S.how_often(d)]     # "repeat this three times", "whisk the whole time"
+        if lemma in ("let", "make"):   # "let the sauce/compound bubble/NN gently": the sauce, and what it does
+            dobjs = [S.verb_ending_compound(d, self.lex) or d for d in dobjs]
         # "fold the top/dobj flap/dobj down": a word of position side by side with an object modifies it
         dobjs = [d for d in dobjs if not (d.lower_ in S.POSITIONS and any(e.i == d.i + 1 for e in dobjs))]
         if dobjs:   # "wipe the counter and the wall/conj<wipe behind the stove": a later item of the object list

@@ -154,6 +154,29 @@ def noun_before_particle(dobj: Token, lex: Lexicon) -> Token | None:
                  and lex.has_noun(c.lower_) and not lex.has_adjective(c.lower_)), None)
 
 
+_LENGTHS = frozenset({"inch", "foot", "yard", "millimeter", "centimeter", "meter"})
+_SIZE_NOUNS = frozenset({"size", "length", "width", "thickness", "shape"})
+
+
+def verb_ending_compound(noun: Token, lex: Lexicon) -> Token | None:
+    """"let the sauce/compound bubble/NN gently": behind "let" or "make", a singular noun that is a base
+    verb with a noun compounded before it is that noun's action; the noun is the thing, else None."""
+    if noun.tag_ != "NN" or not lex.is_base_verb(noun.lower_) or lex.named_compound(f"{noun.doc[noun.i - 1].lower_}_{noun.lower_}"):
+        return None
+    return next((c for c in noun.children if c.dep_ == "compound" and c.i == noun.i - 1 and c.pos_ == "NOUN"), None)
+
+
+def distance_measure(tok: Token) -> bool:
+    """"hold the wand about 12 inches/dobj from the surface": how far from a place, an amount; "break off
+    pieces the size/dobj of a golf ball": how big, a comparison -- neither a second thing."""
+    unit = Q.unit_of(tok)
+    if unit is not None and unit.name in _LENGTHS and any(c.like_num for c in tok.subtree if c.i < tok.i):
+        return any(c.dep_ == "prep" and c.lower_ == "from" or c.dep_ == "advmod" and c.lower_ in ("away", "apart")
+                   for c in tok.children)
+    return tok.lemma_.lower() in _SIZE_NOUNS and any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children) \
+        and any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
+
+
 def target_measure(tok: Token) -> bool:
     """"trim the wick to/quantmod 1/4 inch/dobj": the length it is cut to, an amount."""
     unit = Q.unit_of(tok)

@@ -101,6 +101,22 @@ def test_a_command_the_parser_coordinated_with_a_number_is_a_command(parse):
     assert [_core(i)[:2] for i in parse(text)] == [("lay", ("sheet",)), ("smooth", ("crease",))]
 
 
+@pytest.mark.parametrize("text, objects", [
+    ("Hold the nozzle about 6 inches (15 cm) from the wall.", ("nozzle",)),    # how far, an amount
+    ("Pinch off pieces the size of a walnut.", ("piece",)),                     # how big, a comparison
+    ("Keep the fuel bottle away from the flame.", ("bottle",)),
+])
+def test_a_distance_or_a_size_behind_the_object_is_no_second_thing(parse, text, objects):
+    (ins,) = parse(text)
+    assert _core(ins)[1] == objects
+
+
+def test_behind_let_a_verb_the_parser_compounded_with_the_noun_is_what_the_thing_does(parse):
+    """"let the soup/compound bubble/NN": the soup is let bubble, no bubble is let."""
+    stir, let = parse("Stir in the stock and let the soup bubble gently for 5 minutes.")
+    assert _core(let)[:2] == ("let", ("soup",))
+
+
 def test_a_particle_far_from_the_verb_and_its_object_makes_no_phrasal_verb(parse):
     (ins,) = parse("Place the knives in the block with the blades down.")
     assert ins.verb.lemma == "place"
