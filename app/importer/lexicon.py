@@ -92,6 +92,9 @@ _PLACE_KINDS = frozenset({"furniture.n.01", "home_appliance.n.01", "supporting_s
                           "surface.n.01", "room.n.01", "support.n.10"})
 
 
+_EVERY_SIDE = frozenset({"side", "end", "edge"})
+
+
 class Lexicon:
     """WordNet look-ups of the parser, cached (each is asked many times per how-to)."""
 
@@ -458,6 +461,9 @@ class Lexicon:
         names = self.lexnames(lemma)
         if not names or landmark.pos_ == "PRON":     # "over it" is about its antecedent
             return False
+        if prep == "on" and lemma in _EVERY_SIDE and not any(c.dep_ == "prep" for c in landmark.children) \
+                and any(c.dep_ in ("det", "predet") and c.lower_ in ("each", "both", "all", "every", "either") for c in landmark.children):
+            return True     # "season the cutlets on both sides", "fry on each side": how, no place
         if prep in ("on", "at") and any(c.dep_ == "amod" and c.lower_ in phrase_words()["levels"] for c in landmark.children):
             return False    # "on low speed", "at medium power": a setting of the device, kept
         if any(c.dep_ == "poss" for c in landmark.children) and (names[0] not in _LOCATIVE and not set(names[:3]) & PHYSICAL

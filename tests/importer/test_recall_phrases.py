@@ -889,3 +889,14 @@ def test_a_locative_behind_an_amount_landmark_is_the_action_s(parse):
 @pytest.mark.parametrize("text", ["Leave the dough alone for an hour.", "Brush the crown, but leave the brim alone."])
 def test_leaving_a_thing_alone_is_the_phrasal_verb(parse, text):
     assert parse(text)[-1].verb.lemma == "leave_alone"
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Season the chops on both sides with salt.", {("with", ("salt",))}),
+    ("Grill the peppers for 3 minutes on each side.", set()),
+    ("Spread the jam on both sides of the bread.", {("on", ("side",))}),    # which sides: a place
+])
+def test_on_each_or_both_sides_says_how_not_where(parse, text, preps):
+    """The golds drop "on both sides" / "on each side" (19 of 22 times): a manner, no landmark."""
+    (ins,) = parse(text)
+    assert _core(ins)[2] == frozenset(preps)
