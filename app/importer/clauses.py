@@ -81,6 +81,7 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
     for offset, aside in asides:
         ante = _aside(parser, aside, offset, built, ante)
     built.sort(key=lambda b: b.offset)
+    _resolve_summary_forward(built, parser.lex)
     if ante is not None and ante is not antecedent:
         ante = replace(ante, mentions=parser.objects.coref.mentions(built) + parser.objects.coref.topics(antecedent))
     for offset, amount in temperatures:
@@ -88,6 +89,33 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
         if host:
             host[-1].quantities.append(amount)
     return StepParse(tuple(b.freeze() for b in built), ante)
+
+
+def _resolve_summary_forward(built: list[_Instr], lex) -> None:
+    """"9. Keep them warm. Stack the cooked tortillas in a towel ...": a step's short first sentence
+    sums up what its details do, so its pronoun names the thing its details name next."""
+    if not built:
+        return
+    doc = built[0].verb.doc
+    sents = list(doc.sents)
+    if len(sents) < 2 or len([t for t in sents[0] if t.is_alpha]) > 6:
+        return
+    first, rest = sents[0], [b for b in built if b.verb.doc is doc and b.verb.i >= sents[1].start]
+    for b in built:
+        if b.verb.doc is not doc or not first.start <= b.verb.i < first.end:
+            continue
+        # (the object, or the subject of the small clause behind "let": "Let them dry in the oven")
+        pronouns = [t for t in first if t.lower_ in ("it", "them") and (
+            t.dep_ == "dobj" and t.head.i == b.verb.i or t.dep_ == "nsubj" and t.head.head.i == b.verb.i and t.head.i != b.verb.i)]
+        if len(pronouns) != 1 or not (len(b.objects) == 1 and b.objects[0].coref):
+            continue
+        plural = pronouns[0].lower_ == "them"
+        # (a thing that has a shape of its own: "slide it between two teeth. Use a slow motion" is no
+        # motion slid, "fill it with soil. Shovel in the topsoil" no topsoil filled)
+        later = next((o for x in rest for o in x.objects if not o.coref and o.noun.plural == plural
+                      and lex.physical(o.noun.lemma) and (plural or not lex.is_substance(o.noun.lemma))), None)
+        if later is not None:
+            b.objects[0] = replace(later, coref=True)
 
 
 _ALTERNATIVE = re.compile(r"(?i)\b(\w+)\s+(?:instead\s+of|rather\s+than)\s+(?:(?:a|an|the|some)\s+)?(\w+)[^,.;:!?()]*")

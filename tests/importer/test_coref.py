@@ -78,6 +78,17 @@ def test_a_place_named_in_a_command_not_yet_read_is_less_likely_than_its_thing(p
         == [("mat", True)]
 
 
+@pytest.mark.parametrize("text, expected", [
+    ("6. Keep them crisp. Lay the fried wontons on a wire rack as they come out of the oil.", [("wonton", True)]),
+    ("8. Let them cool in the tin. Leave the muffins inside for ten minutes with the oven door open.", [("muffin", True)]),
+])
+def test_the_pronoun_of_a_short_summary_names_the_thing_its_details_name(parser, text, expected):
+    """A step's short first sentence sums up its details: "them" is the wontons named next, not the
+    lid of the step before."""
+    before = parser.parse_step("Close the lid.")
+    assert _referent(parser, text, before.antecedent, at=0) == expected
+
+
 def test_the_previous_step_is_the_candidate_when_the_step_names_nothing(parser):
     before = parser.parse_step("Wash the apples in the sink.")
     assert _referent(parser, "Dry them with a towel.", before.antecedent) == [("apple", True)]
