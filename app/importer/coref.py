@@ -54,6 +54,7 @@ _ABSTRACT = frozenset({"noun.act", "noun.cognition", "noun.communication", "noun
 _STUFF = ("FluidTangibleThing", "Granular")
 _REMOVING = frozenset({"off", "off_of", "from"})
 _REMOVED_STUFF = ("Dirtiness", "LayerOfSubstance", "Ice")   # stuff scraped or knocked off is gone
+_CLEARING = frozenset({"trim", "skim", "scrape", "blot", "wipe", "brush", "knock", "peel", "shake", "dust", "sweep"})
 FILLING = frozenset({"fill", "refill", "fill_up"})      # what takes the shape of its container
 _POURING = frozenset({"pour", "ladle", "spoon", "scoop", "scrape", "tip", "drizzle"})
 _SOME = frozenset({"little", "bit", "dab", "dollop", "blob"})
@@ -255,8 +256,9 @@ class Resolver:
             said = self._pronoun_number(x)
             # ("knock the ice off the scraper and put it on the floor": the stuff taken off is gone,
             # the thing it was on is what is meant next)
-            removed = any(w in _REMOVING for w, objs in x.preps if objs) and bool(x.objects) and all(
-                self._stuff(o) or self.is_one(o, _REMOVED_STUFF) for o in x.objects)
+            # (and what is trimmed, skimmed or peeled off a thing is waste: "trim the fat off the beef, wrap it")
+            removed = any(w in _REMOVING for w, objs in x.preps if objs) and bool(x.objects) and (all(
+                self._stuff(o) or self.is_one(o, _REMOVED_STUFF) for o in x.objects) or x.lemma.split("_")[0] in _CLEARING)
             for word, objs in reversed(x.preps):
                 filling = word == "with" and x.lemma in FILLING     # "fill the pot with water": the water is in it
                 role = "object" if removed and word in _REMOVING else "landmark"

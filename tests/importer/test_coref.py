@@ -89,6 +89,14 @@ def test_the_pronoun_of_a_short_summary_names_the_thing_its_details_name(parser,
     assert _referent(parser, text, before.antecedent, at=0) == expected
 
 
+@pytest.mark.parametrize("text, expected", [
+    ("Trim the fat off the lamb, rub it with oil and put it in the pan.", [("lamb", True)]),
+    ("Peel the skin off the mango and slice it thinly.", [("mango", True)]),
+])
+def test_what_is_trimmed_or_peeled_off_a_thing_is_waste_and_the_thing_is_the_referent(parser, text, expected):
+    assert _referent(parser, text) == expected
+
+
 def test_the_previous_step_is_the_candidate_when_the_step_names_nothing(parser):
     before = parser.parse_step("Wash the apples in the sink.")
     assert _referent(parser, "Dry them with a towel.", before.antecedent) == [("apple", True)]
