@@ -320,8 +320,9 @@ def _statement(sent: Span, lex) -> bool:
                         for c in t.children)
         # "Place mats go/VBP under the plates": a verb agreeing with a plural subject before it
         # ("Flat screens/NNS/compound scratch/VBP easily": a plural subject the parser made a compound)
+        # ("..., so they need/VBP a wash once a week": a pronoun in the third person is a subject too)
         return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
-            c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN") and c.i < t.i
+            c.dep_ == "nsubj" and (c.pos_ in ("NOUN", "PROPN") or c.lower_ == "they") and c.i < t.i
             or c.dep_ == "compound" and c.tag_ == "NNS" and c.i == t.i - 1 for c in t.children)
     # (a modal of the main verb: "... but never soak it, because the wood can crack" commands)
     return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) for t in sent)
