@@ -324,8 +324,20 @@ def _statement(sent: Span, lex) -> bool:
         return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
             c.dep_ == "nsubj" and (c.pos_ in ("NOUN", "PROPN") or c.lower_ == "they") and c.i < t.i
             or c.dep_ == "compound" and c.tag_ == "NNS" and c.i == t.i - 1 for c in t.children)
+    def passive(t: Token) -> bool:  # "Spare tips in three sizes are sold separately"
+        return t.dep_ == "ROOT" and t.tag_ == "VBN" and any(c.dep_ == "nsubjpass" and c.i < t.i for c in t.children) \
+            and any(c.dep_ == "auxpass" and c.lower_ in ("is", "are", "was", "were") for c in t.children)
+
+    def plural_subject(t: Token) -> bool:
+        # "Bare patches left by dogs fill/VB in fastest ...": a plural noun phrase opening the sentence
+        # is the subject of the verb the tagger left in its base form
+        # (no comma parts a subject from its verb: "Heat/NN 2 tablespoons/nsubj of oil ..., add/ROOT the onion")
+        return t.dep_ == "ROOT" and t.tag_ == "VB" and t.i > 0 and t.doc[t.i - 1].text != "," and any(
+            c.dep_ == "nsubj" and c.tag_ == "NNS" and c.left_edge.i == sent.start and c.i < t.i
+            and (c.left_edge.tag_ in ("JJ", "DT", "CD", "PRP$") or not lex.is_base_verb(c.left_edge.lower_))   # ("stack/NN plates sink/VB")
+            for c in t.children)
     # (a modal of the main verb: "... but never soak it, because the wood can crack" commands)
-    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) for t in sent)
+    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) or passive(t) or plural_subject(t) for t in sent)
 
 
 def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],

@@ -125,7 +125,8 @@ def test_a_resulting_state_the_tagger_took_for_a_verb_keeps_its_object(parse):
 
 @pytest.mark.parametrize("text", ["Drain cleaners can damage old pipes.", "Dust collects quickly on open shelves.",
                                   "Salt draws moisture out of vegetables.",
-                                  "Wet sponges breed germs fast, so they need a rinse every day."])
+                                  "Wet sponges breed germs fast, so they need a rinse every day.",
+                                  "Spare filters in two sizes are sold separately."])
 def test_a_statement_opening_with_a_noun_that_is_also_a_verb_gives_no_command(parse, text):
     assert parse(text) == ()
 
