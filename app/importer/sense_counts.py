@@ -56,6 +56,7 @@ class SenseCounts:
         self.verb_prep_kind: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_prep_kind", {}))
         self.noun_context: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("noun_context", {}))
         self.phrasal: dict[str, dict[str, int]] = defaultdict(dict, data.get("phrasal", {}))
+        self.action: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("action", {}))
 
     @classmethod
     def load(cls, path: Path = COUNTS_PATH) -> "SenseCounts":
@@ -65,7 +66,8 @@ class SenseCounts:
 
     def save(self, path: Path = COUNTS_PATH) -> None:
         data = {"noun": self.noun, "verb": self.verb, "verb_prep": self.verb_prep,
-                "verb_prep_kind": self.verb_prep_kind, "noun_context": self.noun_context, "phrasal": self.phrasal}
+                "verb_prep_kind": self.verb_prep_kind, "noun_context": self.noun_context, "phrasal": self.phrasal,
+                "action": self.action}
         path.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 
     def add(self, table: dict, lemma: str, synset: str, n: int = 1) -> None:
@@ -89,6 +91,14 @@ class SenseCounts:
         """How often annotators wrote the phrasal verb joined, wherever its particle stood."""
         row = self.phrasal.get(lemma) or {}
         return row.get("joined", 0) + row.get("joined_apart", 0)
+
+    def usual_action(self, lemma: str, synset: str | None, at_least: int = 3, share: float = 0.6) -> str | None:
+        """The action annotators gave the verb in this sense at least ``at_least`` times and in at
+        least ``share`` of its annotations ("take out" the trash: RemovingSomething), else None."""
+        row = (self.action.get(lemma) or {}).get(synset or "") or {}
+        total = sum(row.values())
+        best = max(row, key=row.get, default=None)
+        return best if best is not None and row[best] >= at_least and row[best] >= share * total else None
 
     def share(self, table: dict, lemma: str, synset: str) -> float:
         """The synset's share of the lemma's annotations (0 for a lemma never annotated)."""
@@ -129,6 +139,8 @@ def train(gold_records: Iterable[Mapping], counts: SenseCounts | None = None,
             _count_phrasal(counts, verb["lemma"], record.get("text", "").lower())
             if verb.get("synset"):
                 counts.add(counts.verb, verb["lemma"], verb["synset"])
+                if ins.get("action"):
+                    counts.add(counts.action.setdefault(verb["lemma"], {}), verb["synset"], ins["action"])
                 for p in ins.get("preps", []) or [{"prep": "", "objects": []}]:
                     landmark = p["objects"][0].get("synset") if p.get("objects") else None
                     for table, key in ((counts.verb_prep, p["prep"]),

@@ -30,7 +30,7 @@ import re
 from dataclasses import replace
 
 from app.importer.complements import CONTINUING
-from app.importer.lexicon import DIRECTIONS, PHYSICAL
+from app.importer.lexicon import DIRECTIONS, PHYSICAL, phrase_words
 from app.importer.sense_context import ContextModel, context_words
 from app.importer.sense_counts import COUNTS_PATH, STUFF, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
@@ -436,6 +436,10 @@ class SenseDisambiguator:
             return True     # "check if the potatoes are done": what is checked is the clause
         if lexname == "verb.body" and not mapped:
             return False    # the reader's own body ("relax", "sit back", "stretch your legs"): advice, no robot action
+        if ins.verb.lemma in phrase_words()["reader_body"] and ins.objects and all(
+                self.wn.synsets(o.noun.lemma, "n")[:1] and self.wn.synsets(o.noun.lemma, "n")[0].lexname() == "noun.body"
+                for o in ins.objects):
+            return False    # "stretch your legs", whatever sense of "stretch" the annotations favour
         if bare:
             return lexname not in ("verb.emotion", "verb.cognition") and (mapped or lexname not in _MENTAL)
         return mapped or lexname != "verb.emotion"
@@ -455,7 +459,7 @@ def is_blind(gold_path: str) -> bool:
 def main(argv: list[str] | None = None) -> None:
     """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
     shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
-    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev26`` -- never from a blind set
+    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev30`` -- never from a blind set
     (``heldout2`` and later: refused, by the first line of the README beside the gold file)."""
     import sys
 

@@ -382,3 +382,38 @@ def test_a_particle_beside_the_verb_that_annotators_keep_apart_stays_a_prepositi
     assert core(pressed) == ("press", (), frozenset({("on", ("panel",))}))
     (lifted,) = parse("Lift out the wire basket.")
     assert core(lifted)[:2] == ("lift", ("basket",))
+
+
+def _annotated(lemma, synset, action, times):
+    return [{"instructions": [{"verb": {"lemma": lemma, "synset": synset}, "action": action,
+                               "objects": [], "preps": []}]}] * times
+
+
+@pytest.mark.parametrize("records, expected", [
+    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 3), "RemovingSomething"),
+    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 2), "TakingSomething"),    # too few to go by
+    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 3)
+     + _annotated("take_out", "take_out.v.06", "TakingSomething", 3), "TakingSomething"),    # no usual action
+])
+def test_the_action_annotators_usually_gave_the_verb_in_its_sense_is_its_action(records, expected):
+    importer = get_importer()
+    saved = importer.senses.counts
+    try:
+        importer.senses.use_counts(train(records))
+        (ins,), _ = importer.instructions("Take out the rubbish.")
+    finally:
+        importer.senses.use_counts(saved)
+    assert (ins.verb.synset, ins.action) == ("take_out.v.06", expected)
+
+
+def test_an_action_the_goal_calls_for_outweighs_the_usual_action():
+    """Putting milk in the fridge is putting it into a refrigerator, however often "put" was
+    annotated as plain putting."""
+    importer = get_importer()
+    saved = importer.senses.counts
+    try:
+        importer.senses.use_counts(train(_annotated("put", "put.v.01", "PuttingSomethingSomewhere", 5)))
+        (ins,), _ = importer.instructions("Put the milk in the fridge.")
+    finally:
+        importer.senses.use_counts(saved)
+    assert ins.action == "PuttingIntoARefrigerator"
