@@ -429,7 +429,7 @@ def initial_verb(sent: Span, lex) -> Token | None:
     """The word the sentence's command should be headed by: its first word when that is a verb in
     its base form ("Boil water ..."), or the first word behind a leading clause ("When the water
     boils, add ..."; "Using a fork, whisk ...")."""
-    content = [t for t in sent if t.pos_ not in _OPENERS and not t.is_space]
+    content = [t for t in sent if (t.pos_ not in _OPENERS or lex.verb_taken_for_adverb(t)) and not t.is_space]
     if not content:
         return None
     first = content[0]

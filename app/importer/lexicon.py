@@ -339,6 +339,10 @@ class Lexicon:
         base = self.wn.morphy(word, "v")
         return base is not None and base != word
 
+    def verb_taken_for_adverb(self, tok: Token) -> bool:
+        """"sort/RB 1/3 cup of beans": a base verb WordNet knows no adverb for, tagged as an adverb."""
+        return tok.pos_ == "ADV" and tok.is_alpha and self.is_base_verb(tok.lower_) and not self.has_adverb(tok.lower_)
+
     def has_adverb(self, word: str) -> bool:
         return bool(self.wn.synsets(word, "r"))
 

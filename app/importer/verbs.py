@@ -33,7 +33,8 @@ class VerbFinder:
         root = sent.root
         if root.pos_ not in ("VERB", "AUX") and self.lex.is_base_verb(root.lower_) and any(c.dep_ == "dobj" for c in root.children):
             return root, None, True     # "once it boils, lower/JJR the eggs ...": only a verb takes an object
-        first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")), None)
+        first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")
+                      or self.lex.verb_taken_for_adverb(t)), None)
         if first is None or first.pos_ == "AUX" or not self.lex.is_base_verb(first.lower_):
             return sent.root, None, False
         if first.dep_ == "ROOT":

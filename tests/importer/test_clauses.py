@@ -396,3 +396,8 @@ def test_whether_the_reader_owns_a_thing_leaves_the_list_of_commands_whole(parse
     """"... if you have one and pour ...": the owning clause is no clause the next command is part of."""
     text = "Set the colander over a bowl, line it with a paper towel if you have one and pour the yogurt into the colander."
     assert [c[0] for c in map(_core, parse(text))] == ["set", "line", "pour"]
+
+
+def test_a_base_verb_with_no_adverb_sense_tagged_as_an_adverb_is_the_command(parse):
+    """"Sort/RB 1/2 cup of dried beans": WordNet knows no adverb "sort"; the cup is the amount."""
+    assert [_core(i)[:2] for i in parse("Sort 1/2 cup of dried beans and rinse them.")] == [("sort", ("bean",)), ("rinse", ("bean",))]
