@@ -83,7 +83,8 @@ class VerbFinder:
         queue = [(start, start_repaired)]
         # "it keeps for a day and is great over ice, but never bring it back to a boil": a command
         # behind a statement, however deep the parser hung the statement
-        queue += [(d, d.pos_ != "VERB") for d in start.subtree if d.i != start.i and S.consequence_command(d, self.lex)]
+        # (and wherever the statement hangs: "read the label/advcl<say first, some of them say ..., and take out")
+        queue += [(d, d.pos_ != "VERB") for d in start.sent if d.i != start.i and S.consequence_command(d, self.lex)]
         while queue:
             tok, repaired = queue.pop(0)
             if tok.i in seen:

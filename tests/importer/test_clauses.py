@@ -401,3 +401,10 @@ def test_whether_the_reader_owns_a_thing_leaves_the_list_of_commands_whole(parse
 def test_a_base_verb_with_no_adverb_sense_tagged_as_an_adverb_is_the_command(parse):
     """"Sort/RB 1/2 cup of dried beans": WordNet knows no adverb "sort"; the cup is the amount."""
     assert [_core(i)[:2] for i in parse("Sort 1/2 cup of dried beans and rinse them.")] == [("sort", ("bean",)), ("rinse", ("bean",))]
+
+
+def test_a_command_behind_a_statement_the_first_command_hangs_below_is_a_command(parse):
+    """"check/advcl<say the tag first, some of them say ..., and pull out the pads": the parser made
+    the statement the root and the first command its clause; the command behind ", and" stays."""
+    text = "check the tag first, some of them say dry clean only, and pull out the shoulder pads"
+    assert [_core(i)[0] for i in parse(text)] == ["check", "pull_out"]
