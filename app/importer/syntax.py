@@ -564,7 +564,10 @@ def comma_before(subject: Token, verb: Token) -> bool:
     # ("Tip in the lentils, the tomatoes/nsubj and the stock, bring ...": the rest of a list of things)
     # ("park/NN,nsubj on level ground, switch off the engine": a phrase opening the sentence that a
     # comma parts from the verb is a command the tagger missed, no subject)
-    return any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \
+    # ("Every few minutes/nsubj, walk to one end": how often, no subject)
+    every = any(c.dep_ == "det" and c.lower_ in ("every", "each") for c in subject.children) or (
+        Q.unit_of(subject) is not None and Q.unit_of(subject).kind == "time")
+    return every or any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \
         or subject.left_edge.i > verb.sent.start and verb.doc[subject.left_edge.i - 1].text == "," \
         or subject.left_edge.i == verb.sent.start and any(c.dep_ == "prep" for c in subject.children)
 

@@ -35,6 +35,12 @@ class VerbFinder:
             return root, None, True     # "once it boils, lower/JJR the eggs ...": only a verb takes an object
         first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")
                       or self.lex.verb_taken_for_adverb(t)), None)
+        if first is not None and first.pos_ == "AUX" and first.lower_ == "do" and first.dep_ == "aux" \
+                and first.head.tag_ == "VB" and first.head.dep_ in ("advcl", "ccomp") and first.head.head.dep_ == "ROOT" \
+                and first.head.i < first.head.head.i and any(c.dep_ == "neg" for c in first.head.children):
+            # "Don't overfill/advcl it: a thin row ... is/ROOT easier", "dont put/ccomp them in the dryer
+            # ..., the heat sets/ROOT ...": a negated command the parser hung below the statement after it
+            return first.head, None, False
         if first is None or first.pos_ == "AUX" or not self.lex.is_base_verb(first.lower_):
             return sent.root, None, False
         if first.dep_ == "ROOT":

@@ -408,3 +408,14 @@ def test_a_command_behind_a_statement_the_first_command_hangs_below_is_a_command
     the statement the root and the first command its clause; the command behind ", and" stays."""
     text = "check the tag first, some of them say dry clean only, and pull out the shoulder pads"
     assert [_core(i)[0] for i in parse(text)] == ["check", "pull_out"]
+
+
+def test_how_often_before_the_comma_is_no_subject(parse):
+    """"Every few minutes/nsubj, walk ...": a frequency the parser made the subject."""
+    assert [_core(i)[0] for i in parse("Every few minutes, walk to the far end and look at the wall from there.")] == ["walk", "look"]
+
+
+def test_a_negated_command_hung_below_the_statement_behind_it_is_a_command(parse):
+    """"Don't overfill/advcl it: a thin layer ... is/ROOT easier ...": the statement is the root."""
+    (ins,) = parse("Don't overfill it: a thin layer of glue is much easier to spread than a thick one.")
+    assert _core(ins)[0] == "overfill" and ins.negated
