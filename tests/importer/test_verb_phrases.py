@@ -189,3 +189,12 @@ def test_a_noun_the_parser_tagged_as_a_present_verb_is_no_command(parse):
 def test_a_verb_with_a_pronoun_object_behind_and_is_a_command_even_when_it_names_a_food(parse):
     slice_, toast = parse("Slice the loaf and toast it.")
     assert _core(slice_) == ("slice", ("loaf",), frozenset()) and toast.verb.lemma == "toast"
+
+
+@pytest.mark.parametrize("text, objects", [
+    ("Spread a third of the jam over the sponge.", ("jam",)),
+    ("Pour half of the batter into the tin.", ("batter",)),
+])
+def test_a_fraction_of_some_stuff_is_that_stuff(parse, text, objects):
+    (ins,) = parse(text)
+    assert _core(ins)[1] == objects
