@@ -43,6 +43,7 @@ _PARTICLE_PREPS = {"on", "off"}     # "turn on the stove": a particle the parser
 _INSIDE = frozenset({"in", "into", "inside"})    # "into a glass of coffee": the glass
 _SOME_STUFF = frozenset({"the", "more", "little", "extra", "some", "enough"})    # "stir in a little more sugar"
 _BARE_PARTICLES = {"off", "down", "up", "out"}     # "dry off the glasses"; but "walk down the hall"
+_ABOUT = frozenset({"about", "around", "roughly", "approximately"})
 _REDOING = frozenset({"repeat", "do", "redo"})
 _WHAT_WAS_DONE = frozenset({"it", "this", "that", "same"})
 _READER_SELF = {"yourself", "yourselves"}    # "treat yourself": the reader is no thing the robot acts on
@@ -259,7 +260,8 @@ class SemanticParser:
                 if unit is not None and unit.kind == "time":    # "wait 5 minutes", "stir every minute"
                     b.time = b.time or Q.duration(tok)
                     continue
-                if d.dep_ != "pobj" and self.lex.adjective_like(tok) and not self.objects.is_pronoun(tok) \
+                # ("let the dress/compound hang": a noun the parser compounded with the verb is a noun)
+                if d.dep_ not in ("pobj", "compound") and self.lex.adjective_like(tok) and not self.objects.is_pronoun(tok) \
                         and not self.lex.is_substance(tok.lemma_.lower()):
                     continue        # "leave whole": an object complement, not a thing acted on ("turn on light",
                     #                 "pour liquid onto it" are)
@@ -408,12 +410,16 @@ class SemanticParser:
                         p.lower_ == "in" and p.i == verb.i + 1 and pobjs and self.lex.phrasal(phrasal)
                         and not self.lex.takes_place(lemma)) or (
                         p.lower_ == "for" and self.lex.has_verb(phrasal) and self.lex.seeks(phrasal)) or (p.lower_ in ("in", "up") and amount) or (p.lower_ == "on" and measured) \
+                        or (p.lower_ in _ABOUT and any(Q.unit_of(c) is not None and Q.unit_of(c).kind == "amount"
+                                                       and not any(d.lower_ == "the" for d in c.children) for c in pobjs)) \
                         or (p.lower_ == "of" and "_" in lemma and self.lex.has_verb(phrasal)) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff) or coat:
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a
                     # food is no place); "dry off the glasses" (behind a verb that is no motion)
-                    if self.lex.phrasal(phrasal, separated=p.i > verb.i + 1):
+                    if p.lower_ in _ABOUT:
+                        pass    # "add about/prep a tablespoon of detergent": an approximate amount, no particle
+                    elif self.lex.phrasal(phrasal, separated=p.i > verb.i + 1):
                         lemma = phrasal
                     elif self.lex.phrasal(phrasal, learned=False) and not coat:
                         break   # "don't press on the screen": annotated as pressing on a place

@@ -198,3 +198,14 @@ def test_a_verb_with_a_pronoun_object_behind_and_is_a_command_even_when_it_names
 def test_a_fraction_of_some_stuff_is_that_stuff(parse, text, objects):
     (ins,) = parse(text)
     assert _core(ins)[1] == objects
+
+
+def test_about_before_an_amount_says_roughly_and_the_stuff_is_the_object(parse):
+    fill, add = parse("Fill the sink with warm water and add about a tablespoon (15 ml) of dish soap.")
+    assert _core(add)[:3] == ("add", ("soap",), frozenset())
+
+
+def test_a_noun_the_parser_compounded_with_the_verb_behind_let_is_no_adjective(parse):
+    """"dress" is also an adjective in WordNet; as the subject of "let ... hang" it is the thing."""
+    (let,) = parse("Let the dress hang for 15 minutes so that the creases drop out.")
+    assert _core(let)[:2] == ("let", ("dress",))
