@@ -324,6 +324,7 @@ def _statement(sent: Span, lex) -> bool:
         return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
             c.dep_ == "nsubj" and (c.pos_ in ("NOUN", "PROPN") or c.lower_ == "they") and c.i < t.i
             or c.dep_ == "compound" and c.tag_ == "NNS" and c.i == t.i - 1 for c in t.children)
+
     def passive(t: Token) -> bool:  # "Spare tips in three sizes are sold separately"
         return t.dep_ == "ROOT" and t.tag_ == "VBN" and any(c.dep_ == "nsubjpass" and c.i < t.i for c in t.children) \
             and any(c.dep_ == "auxpass" and c.lower_ in ("is", "are", "was", "were") for c in t.children)

@@ -8,6 +8,8 @@ From each gold instruction (``eval/GOLD_FORMAT.md``) :func:`train` counts
   table"): the paper ties a verb's sense to its prepositions, the landmark says which use it is;
 * ``phrasal``: how often a phrasal verb was annotated joined, or as the plain verb with its
   particle in the text (``SenseCounts.phrasal_apart``: "lift the eggs out" is lifting);
+* ``action``: lemma -> synset -> action concept -> n, the concept annotators gave the verb in that
+  sense (``SenseCounts.usual_action``, where the objects and goals call for none of the sense's own);
 * ``noun``: lemma -> synset -> the number of how-tos that use the lemma in that sense (one sense
   per discourse: the pot of step 2 and of step 5 is one observation, not two), and
   ``noun_context``: lemma -> synset -> word -> n, the other content words (no stopwords) of the

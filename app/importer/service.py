@@ -65,8 +65,8 @@ class Importer:
 
     def _action(self, ins: Instr) -> str | None:
         """The action concept the objects and goals call for; where they call for none beyond the
-        verb's own, the one annotators usually gave the verb in its sense ("take out the trash" is
-        removing it, as learned from the golds; measured by leave-one-set-out, +24 of 5,614 in the KB)."""
+        verb's own, the one annotators usually gave the verb in that sense (``SenseCounts.usual_action``;
+        leave-one-set-out over the development sets: +10 of 5,614 instructions at the KB level)."""
         refined = refined_action(self.ontology, ins, self._noun_concept)
         mapped = self.senses.mapping.concepts_for_synset(ins.verb.synset or "")
         # (not where the particle or the complement made the action: "whisk in the sugar" adds it)
