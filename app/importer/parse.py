@@ -162,6 +162,9 @@ class SemanticParser:
         lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
         go = C.let_go(verb, lemma)
         lemma = "let_go" if go is not None else lemma
+        # "stir-fry the garlic": a verb WordNet writes with the word behind the hyphen (spaCy splits it)
+        hyphened = S.hyphen_partner(verb, lemma, self.lex)
+        lemma = f"{lemma}_{hyphened.lower_}" if hyphened is not None else lemma
         # a particle follows the verb or its object ("place it in the basket with the handles down/prt" has none)
         # ("keep it away/advmod from the edge": the head of a complex preposition is none)
         particles = [c for c in verb.children if (c.dep_ == "prt" or c.dep_ == "advmod" and c.lower_ in S.PARTICLE_ADVERBS)
@@ -173,6 +176,7 @@ class SemanticParser:
                      # ("leave the candle alone/oprd": the parser's resulting state is the particle)
                      or c.dep_ in ("oprd", "acomp") and c.lower_ in S.PARTICLE_ADVERBS and S.after_verb_or_object(verb, c)
                      and self.lex.phrasal(f"{lemma}_{c.lower_}")]
+        particles = [c for c in particles if hyphened is None or c.i != hyphened.i]
         # "put the screen back/advmod<first first": a particle the parser hung on the adverb behind it
         particles += [g for c in verb.children if c.dep_ == "advmod" and c.lower_ not in S.PARTICLE_ADVERBS
                       for g in c.children if g.dep_ == "advmod" and g.i == c.i - 1 and g.lower_ in S.PARTICLE_ADVERBS

@@ -116,6 +116,15 @@ def clause_behind_comma(verb: Token) -> bool:
         c.dep_ == "conj" and c.pos_ == "VERB" and any(g.dep_ == "dobj" for g in c.children) for c in verb.children)
 
 
+def hyphen_partner(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
+    """The word behind the verb's hyphen when WordNet has the two as one verb ("stir-fry": stir_fry)."""
+    doc = verb.doc
+    if verb.i + 2 >= len(doc) or doc[verb.i + 1].text != "-" or verb.whitespace_ or doc[verb.i + 1].whitespace_:
+        return None
+    word = doc[verb.i + 2]
+    return word if word.is_alpha and lex.has_verb(f"{lemma}_{word.lower_}") else None
+
+
 def past_read_for_base(tok: Token) -> bool:
     """"..., then lay/VBD it flat", "mow the grass, lay/VBD/ROOT the cardboard over it": a past
     behind its own "then", or a root past with no subject, is a base form the tagger misread."""

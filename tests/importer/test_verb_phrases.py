@@ -209,3 +209,9 @@ def test_a_noun_the_parser_compounded_with_the_verb_behind_let_is_no_adjective(p
     """"dress" is also an adjective in WordNet; as the subject of "let ... hang" it is the thing."""
     (let,) = parse("Let the dress hang for 15 minutes so that the creases drop out.")
     assert _core(let)[:2] == ("let", ("dress",))
+
+
+def test_a_verb_wordnet_writes_with_the_word_behind_its_hyphen_is_one_verb(parse):
+    """spaCy splits "stir-fry" in three; WordNet has stir_fry."""
+    (ins,) = parse("Stir-fry the beef for 2 minutes.")
+    assert _core(ins)[:2] == ("stir_fry", ("beef",))
