@@ -437,8 +437,7 @@ class SenseDisambiguator:
         if lexname == "verb.body" and not mapped:
             return False    # the reader's own body ("relax", "sit back", "stretch your legs"): advice, no robot action
         if ins.verb.lemma in phrase_words()["reader_body"] and ins.objects and all(
-                self.wn.synsets(o.noun.lemma, "n")[:1] and self.wn.synsets(o.noun.lemma, "n")[0].lexname() == "noun.body"
-                for o in ins.objects):
+                [s.lexname() for s in self.wn.synsets(o.noun.lemma, "n")[:1]] == ["noun.body"] for o in ins.objects):
             return False    # "stretch your legs", whatever sense of "stretch" the annotations favour
         if bare:
             return lexname not in ("verb.emotion", "verb.cognition") and (mapped or lexname not in _MENTAL)
