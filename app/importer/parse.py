@@ -680,6 +680,8 @@ class SemanticParser:
         if word in ("up_to", "up") and landmarks and Q.duration(landmarks[0]) is not None:
             b.time = b.time or Q.duration(landmarks[0])     # "refrigerate for up to a day"
             return
+        if kind == "path" and not b.objects:
+            kind = "spatial"    # "walk down the hallway": where one goes, with nothing carried
         if kind != "spatial" or not landmarks:
             return
         if word == "for":

@@ -752,7 +752,7 @@ def test_a_measure_behind_the_object_that_says_how_deep_is_an_amount_not_a_thing
     # the parser made "to corner" an infinitive and "right" an adverb: the words still say how it sweeps
     ("Fold the cloth from corner to corner to form a triangle.", ("fold", ("cloth",), frozenset())),
     ("Rub the wax in from side to side until it shines.", ("rub", ("wax",), frozenset())),
-    ("Feed the ribbon through the loop from right to left.", ("feed", ("ribbon",), frozenset({("through", ("loop",))}))),
+    ("Feed the ribbon into the loop from right to left.", ("feed", ("ribbon",), frozenset({("into", ("loop",))}))),
     # two places with no article are a path, not a sweep
     ("Move the pot from stove to sink.", ("move", ("pot",), frozenset({("from", ("stove",)), ("to", ("sink",))}))),
 ])
@@ -898,5 +898,18 @@ def test_leaving_a_thing_alone_is_the_phrasal_verb(parse, text):
 ])
 def test_on_each_or_both_sides_says_how_not_where(parse, text, preps):
     """The golds drop "on both sides" / "on each side" (19 of 22 times): a manner, no landmark."""
+    (ins,) = parse(text)
+    assert _core(ins)[2] == frozenset(preps)
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Run hot water through the filter for a minute.", set()),
+    ("Pull the squeegee down the window in one stroke.", set()),
+    ("Cut small notches along the rim of the lid with scissors.", {("with", ("scissors",))}),
+    ("Push the thread through the eye of the needle and into the cloth.", {("into", ("cloth",))}),
+])
+def test_the_path_a_thing_moves_along_is_no_post_condition(parse, text, preps):
+    """The golds never keep "through", "down" or "up" (0 of 5,614 instructions) and "along" once: the way
+    there, not where the thing ends up."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
