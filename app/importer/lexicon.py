@@ -468,6 +468,11 @@ class Lexicon:
         if prep == "on" and lemma in _EVERY_SIDE and not any(c.dep_ == "prep" for c in landmark.children) \
                 and any(c.dep_ in ("det", "predet") and c.lower_ in ("each", "both", "all", "every", "either") for c in landmark.children):
             return True     # "season the cutlets on both sides", "fry on each side": how, no place
+        if prep == "from" and lemma in phrase_words()["directions"] and not any(
+                c.dep_ in ("prep", "poss") for c in landmark.children) and not any(
+                c.dep_ == "prep" and c.lower_ in ("to", "toward", "towards") for c in landmark.head.head.children):
+            return True     # "wipe it from the top down", "from the inside": which way, no source (but
+            # "scrape the bits from its underside", "from the top of the ear" name the whole)
         if prep in ("on", "at") and any(c.dep_ == "amod" and c.lower_ in phrase_words()["levels"] for c in landmark.children):
             return False    # "on low speed", "at medium power": a setting of the device, kept
         if any(c.dep_ == "poss" for c in landmark.children) and (names[0] not in _LOCATIVE and not set(names[:3]) & PHYSICAL

@@ -913,3 +913,16 @@ def test_the_path_a_thing_moves_along_is_no_post_condition(parse, text, preps):
     there, not where the thing ends up."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Scrub the mirror with a sponge from the top down.", {("with", ("sponge",))}),
+    ("Push the bread out from the inside with a spoon.", {("with", ("spoon",))}),
+    ("Gather a strand of hair from the top of your head.", {("from", ("top",))}),     # of the head: a source
+    ("Scrape the seeds from its underside.", {("from", ("underside",))}),
+])
+def test_from_a_position_of_the_thing_says_which_way_not_where_from(parse, text, preps):
+    """"from the top down", "from the inside": the golds drop a bare position behind "from" (which
+    way the action goes) and keep one that names its whole ("the top of your head")."""
+    (ins,) = parse(text)
+    assert _core(ins)[2] == frozenset(preps)
