@@ -40,8 +40,10 @@ class ObjectBuilder:
             return False
         if tok.lower_ == "one":
             # "each one"; "a dry one", "the left one": another of the kind in view
+            # (and a bare "one" acted on: "cut the lime into wedges and serve one with each plate")
             return any(c.dep_ == "det" and c.lower_ in ("each", "every") for c in tok.children) or (
-                substitute_one(tok) and any(c.dep_ == "amod" for c in tok.children))
+                substitute_one(tok) and any(c.dep_ == "amod" for c in tok.children)) or (
+                tok.dep_ == "dobj" and tok.head.pos_ == "VERB" and not list(tok.children))
         if tok.lower_ == "ones":
             return True     # "halve any very large ones": of the things in view
         if tok.tag_ != "DT":

@@ -202,6 +202,7 @@ def test_a_plural_compound_is_still_them(parser):
     ("Sort the apples on the counter and set aside any that are bruised.", [("apple", True)]),
     ("Check the eggs and throw away those that float.", [("egg", True)]),
     ("Wash the potatoes and cut the big ones in half.", [("potato", True)]),
+    ("Slice the lemon into wedges and put one on each glass.", [("wedge", True)]),    # a bare "one"
 ])
 def test_each_one_and_any_that_name_the_plural_thing_in_view(parser, text, expected):
     assert _referent(parser, text) == expected
