@@ -475,8 +475,12 @@ class Lexicon:
             # "scrape the bits from its underside", "from the top of the ear" name the whole)
         if prep in ("on", "at") and any(c.dep_ == "amod" and c.lower_ in phrase_words()["levels"] for c in landmark.children):
             return False    # "on low speed", "at medium power": a setting of the device, kept
-        if any(c.dep_ == "poss" for c in landmark.children) and (names[0] not in _LOCATIVE and not set(names[:3]) & PHYSICAL
-                                                                 or prep == "for"):
+        owned = any(c.dep_ == "poss" for c in landmark.children)
+        if owned and prep in ("in", "into", "inside") and self.physical(lemma):
+            return False    # a thing of one's own holds things, whatever WordNet's first senses: "keep it in its case"
+        if owned and (names[0] not in _LOCATIVE and not set(names[:3]) & PHYSICAL
+                      # (one's person is where a thing is taken: "take it to your doctor")
+                      and not (prep == "to" and names[0] == "noun.person") or prep == "for"):
             # ("check the forecast for your destination": whose, not what is sought)
             return True
         if all(n in _MENTAL_NOUNS for n in names):       # "keep in mind", "to taste", "to your liking"

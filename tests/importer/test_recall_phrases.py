@@ -926,3 +926,13 @@ def test_from_a_position_of_the_thing_says_which_way_not_where_from(parse, text,
     way the action goes) and keep one that names its whole ("the top of your head")."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Keep the brush in its case.", {("in", ("case",))}),       # WordNet's first three cases are no things
+    ("Take the parcel to your neighbour.", {("to", ("neighbour",))}),
+    ("Check the forecast for your destination.", set()),         # whose forecast, not where it goes
+])
+def test_a_possessed_landmark_is_a_place_when_it_can_hold_or_receive_the_thing(parse, text, preps):
+    (ins,) = parse(text)
+    assert _core(ins)[2] == frozenset(preps)
