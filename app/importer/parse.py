@@ -669,6 +669,8 @@ class SemanticParser:
                      and not S.bare_state(lm, self.lex)]
         if word == "to" and landmarks and all(S.infinitive_taken_for_landmark(lm, self.lex) for lm in landmarks):
             return      # "leave them on the counter to air/pobj for an hour": how long they air
+        if word in ("about", "around", "roughly") and landmarks and all(S.distance_measure(lm) for lm in landmarks):
+            return      # "cut off a piece about the size of a tennis ball": how big, no place
         for lm in [lm for lm in landmarks if S.reciprocal(lm)]:
             # "lay the slices next to each other on the plate": no landmark, the plate is the action's
             landmarks.remove(lm)

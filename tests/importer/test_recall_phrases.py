@@ -936,3 +936,8 @@ def test_from_a_position_of_the_thing_says_which_way_not_where_from(parse, text,
 def test_a_possessed_landmark_is_a_place_when_it_can_hold_or_receive_the_thing(parse, text, preps):
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
+
+
+def test_about_the_size_of_a_thing_says_how_big_not_where(parse):
+    (ins,) = parse("Pinch off a lump of dough about the size of a walnut.")
+    assert _core(ins)[2] == frozenset()
