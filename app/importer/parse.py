@@ -295,6 +295,11 @@ class SemanticParser:
                 prep_toks += [c for c in owner.children if c.dep_ == "prep" and c.lower_ != "of"]
             # "the blades of a pair/pobj of scissors with/prep<pair rubbing alcohol": a tool hung at the end of an "of" chain
             prep_toks += [c for t in S.of_chain(d) for c in t.children if c.dep_ == "prep" and c.lower_ == "with"]
+            if self.lex.takes_place(b.lemma) and not any(p.lower_ in S.GOAL_PREPS for p in prep_toks):
+                # "keep a pack of fuses/pobj in/prep<fuses the glove compartment": where a verb that takes
+                # its thing to a place takes it, hung at the end of the "of" chain
+                prep_toks += [c for t in S.of_chain(d)[-1:] for c in t.children if c.dep_ == "prep"
+                              and c.lower_ in S.GOAL_PREPS and c not in prep_toks]
         for prt, ground in landed:
             objs = [o for t in S.coordinated(ground) for o, _ in self.objects.build_all(t, b, ante)]
             if objs:

@@ -941,3 +941,9 @@ def test_a_possessed_landmark_is_a_place_when_it_can_hold_or_receive_the_thing(p
 def test_about_the_size_of_a_thing_says_how_big_not_where(parse):
     (ins,) = parse("Pinch off a lump of dough about the size of a walnut.")
     assert _core(ins)[2] == frozenset()
+
+
+def test_a_goal_hung_at_the_end_of_the_object_s_of_chain_is_the_action_s(parse):
+    """"keep a set of keys/pobj in/prep<keys the drawer": the verb takes its thing to a place."""
+    (ins,) = parse("Keep a small set of assorted keys in the hall drawer.")
+    assert _core(ins)[2] == frozenset({("in", ("drawer",))})
