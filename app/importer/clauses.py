@@ -321,8 +321,10 @@ def _statement(sent: Span, lex) -> bool:
         # "Place mats go/VBP under the plates": a verb agreeing with a plural subject before it
         # ("Flat screens/NNS/compound scratch/VBP easily": a plural subject the parser made a compound)
         # ("..., so they need/VBP a wash once a week": a pronoun in the third person is a subject too)
+        # (not a verb the tagger made the subject: "Pat/NNP/nsubj them/dobj dry/VBP": a noun has no object)
         return t.tag_ == "VBP" and not lex.mostly_noun(t.lower_) and any(
             c.dep_ == "nsubj" and (c.pos_ in ("NOUN", "PROPN") or c.lower_ == "they") and c.i < t.i
+            and not (lex.is_base_verb(c.lower_) and any(g.dep_ == "dobj" for g in c.children))
             or c.dep_ == "compound" and c.tag_ == "NNS" and c.i == t.i - 1 for c in t.children)
 
     def passive(t: Token) -> bool:  # "Spare tips in three sizes are sold separately"

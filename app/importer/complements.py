@@ -94,6 +94,10 @@ def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Wo
         if c.dep_ in ("oprd", "acomp") and c.pos_ == "ADJ" and c.i > verb.i and lex.has_adjective(c.lower_) \
                 and any(d.dep_ == "dobj" and d.i < c.i for d in verb.children):
             return Word(c.lower_, "ADJ")
+        if c.dep_ in ("ccomp", "xcomp") and c.pos_ == "VERB" and lex.has_adjective(c.lower_) \
+                and not any(s.dep_ in SMALL_SUBJECTS or s.dep_ == "dobj" for s in c.children) \
+                and any(d.dep_ == "dobj" and d.right_edge.i == c.i - 1 for d in verb.children):
+            return Word(c.lower_, "ADJ")    # "pat them dry/VBP/ccomp with paper towels": the state, tagged a verb
         if c.dep_ == "conj" and c.pos_ == "VERB" and S.resulting_state_conj(c, lex):
             return Word(c.lower_, "ADJ")    # "tie the bag shut/VBD"
         if c.dep_ == "dobj" and c.pos_ == "NOUN" and lex.resulting_state(c) \

@@ -221,6 +221,11 @@ class SemanticParser:
         measures = [d for d in dobjs[1:] if S.dimension(d) or S.target_measure(d) or S.distance_measure(d)]
         dobjs = [d for d in dobjs if d not in measures]
         prep_toks += [p for d in measures for p in d.children if p.dep_ == "prep" and p.lower_ != "of"]
+        # "pat them dry/ccomp with paper towels": the phrases of a state right behind the object are the verb's
+        end = max((d.right_edge.i for d in dobjs), default=-2)
+        prep_toks += [p for c in verb.children if c.dep_ in ("oprd", "acomp", "ccomp", "xcomp") and c.i == end + 1
+                      and self.lex.has_adjective(c.lower_) and not any(s.dep_ in C.SMALL_SUBJECTS for s in c.children)
+                      for p in c.children if p.dep_ == "prep" and p not in prep_toks]
         # "take the doormat outside": a direction the thing goes, a particle of the verb's use
         loose = loose or taken or next((c.lower_ for c in verb.children if c.dep_ == "advmod"
                                         and c.lower_ in S.DIRECTIONS and c.i > verb.i), None)

@@ -299,3 +299,13 @@ def test_what_is_done_again_is_no_thing(importer, text, preps):
     golds annotate no object, only the phrase that says where it is done again."""
     ins = _commands(importer, text)[-1]
     assert ins.objects == () and [(p.word, [o.noun.lemma for o in p.objects]) for p in ins.preps] == preps
+
+
+def test_a_state_tagged_as_the_root_behind_a_verb_taken_for_its_subject_is_still_the_command_s(importer):
+    """"Pat/NNP/nsubj them/dobj dry/VBP/ROOT with paper towels": the tagger made the command a name
+    and the state its verb; a noun has no object, so the sentence commands, the state names the
+    action (drying) and its phrase is the action's."""
+    cut, pat, lay = _commands(importer, "Cut the chicken into strips. Pat them dry with paper towels and lay them on wire racks.")
+    assert (pat.verb.lemma, [o.noun.lemma for o in pat.objects], pat.action) == ("pat", ["strip"], "Drying")
+    assert [(p.word, [o.noun.lemma for o in p.objects]) for p in pat.preps] == [("with", ["paper_towel"])]
+    assert lay.verb.lemma == "lay" and [o.noun.lemma for o in lay.objects] == ["strip"]
