@@ -47,6 +47,9 @@ _OPENERS = ("ADV", "PUNCT", "CCONJ", "INTJ", "SPACE")
 _LABELS_PATH = Path(__file__).with_name("data") / "line_labels.txt"
 _SPACED_DASH = re.compile(r"(?<=[^\d\s]) [-–—] (?=[^\d\s])")    # not "3 - 4 minutes"
 _CLAUSES = {"advcl", "xcomp", "ccomp", "relcl", "acl", "pcomp", "csubj"}
+# prepositions a leading phrase opens with (not a subordinator: "if it leans loosen it" is no noun phrase)
+_LEADING_PREPS = frozenset({"for", "after", "before", "during", "in", "on", "at", "with", "without", "by", "from",
+                            "within", "over", "under"})
 
 
 def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> StepParse:
@@ -443,6 +446,22 @@ def initial_verb(sent: Span, lex) -> Token | None:
         after = next((t for t in sent if comma is not None and t.i > comma.i and t.pos_ not in _OPENERS), None)
         if after is not None and after.is_alpha and after.pos_ != "AUX" and lex.is_base_verb(after.lower_):
             return after
+        if first.lower_ in _LEADING_PREPS:
+            return _behind_leading_phrase(sent, first, lex)
+    return None
+
+
+def _behind_leading_phrase(sent: Span, first: Token, lex) -> Token | None:
+    """"for the stinky bits add a splash of vinegar", "after about 5 min open the bag": a leading
+    phrase with no comma behind it, whose noun the parser made the subject of the command's verb
+    (a base form right behind that noun, with no auxiliary: "for the kids will love it" states; the
+    parser may make the verb agree with the noun: "for two heat zones/nsubj pile/VBP the coals ...")."""
+    for v in sent:
+        if v.i > first.i + 1 and v.tag_ in ("VB", "VBP") and v.is_alpha and lex.is_base_verb(v.lower_) \
+                and not any(c.dep_ in ("aux", "auxpass") for c in v.children) \
+                and any(c.dep_ == "nsubj" and c.left_edge.i == first.i + 1 and c.right_edge.i == v.i - 1
+                        for c in v.children):
+            return v
     return None
 
 

@@ -309,3 +309,14 @@ def test_a_state_tagged_as_the_root_behind_a_verb_taken_for_its_subject_is_still
     assert (pat.verb.lemma, [o.noun.lemma for o in pat.objects], pat.action) == ("pat", ["strip"], "Drying")
     assert [(p.word, [o.noun.lemma for o in p.objects]) for p in pat.preps] == [("with", ["paper_towel"])]
     assert lay.verb.lemma == "lay" and [o.noun.lemma for o in lay.objects] == ["strip"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("after about 10 min lift the lid and stir the sauce", [("lift", ["lid"]), ("stir", ["sauce"])]),
+    ("for two layers pour half of the batter into each tin", [("pour", ["batter"])]),
+    ("with wet hands shape the dough into balls", [("shape", ["dough"])]),
+])
+def test_a_leading_phrase_with_no_comma_is_no_subject_of_the_command(importer, text, expected):
+    """Forum lines drop the comma behind a leading phrase, and the parser makes its noun the subject of
+    the command's verb ("for two layers/nsubj pour/VBP ..."): the command is read behind the phrase."""
+    assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in _commands(importer, text)] == expected
