@@ -420,8 +420,11 @@ def _statement_cut(sent: Span, lex) -> tuple[int, int] | None:
     # (a statement: its verb is finite or has a modal, not a command whose list the parser cut
     # ("put the cabbage, the carrots and the onion/nsubj in a bowl, sprinkle/VBP the salt"); and
     # the first word is no label ("edit: ...")
+    # (and a form of "be" or a verb behind a personal pronoun: "..., the straps are the grossest", "..., i touch
+    # mine up with a file")
     finite = root.tag_ in ("VBZ", "VBD") or any(c.dep_ == "aux" and c.tag_ in ("MD", "VBZ", "VBP", "VBD")
-                                                for c in root.children)    # ("you don't have to stand on it")
+                                                for c in root.children) \
+        or root.tag_ == "VBP" and (root.lower_ in ("are", "am", "'re") or subject.lower_ in ("i", "we", "they"))
     if not finite or first.i + 1 < len(sent.doc) and sent.doc[first.i + 1].text == ":":
         return None
     edge = subject.left_edge.i

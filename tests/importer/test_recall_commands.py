@@ -320,3 +320,11 @@ def test_a_leading_phrase_with_no_comma_is_no_subject_of_the_command(importer, t
     """Forum lines drop the comma behind a leading phrase, and the parser makes its noun the subject of
     the command's verb ("for two layers/nsubj pour/VBP ..."): the command is read behind the phrase."""
     assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in _commands(importer, text)] == expected
+
+
+def test_a_statement_behind_a_personal_pronoun_after_a_comma_splice_is_cut_from_the_command(importer):
+    """"and keep the saw sharp, a blunt one slips ..., i touch/VBP/ROOT mine up": a verb behind "i" is
+    finite, so the root is a statement of its own and the command before the commas still counts."""
+    assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in _commands(
+        importer, "and keep the saw sharp, a blunt one slips off the wood, i touch mine up with a file every month")] \
+        == [("keep", ["saw"])]
