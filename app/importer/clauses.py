@@ -343,7 +343,12 @@ def _statement(sent: Span, lex) -> bool:
             and (c.left_edge.tag_ in ("JJ", "DT", "CD", "PRP$") or not lex.is_base_verb(c.left_edge.lower_))   # ("stack/NN plates sink/VB")
             for c in t.children)
     # (a modal of the main verb: "... but never soak it, because the wood can crack" commands)
-    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) or passive(t) or plural_subject(t) for t in sent)
+    # (no statement either: the noun of a leading phrase the parser made the subject, "for two heat zones/nsubj
+    # pile/VBP the coals ...")
+    opener = next((t for t in sent if t.pos_ not in _OPENERS and not t.is_space), None)
+    led = _behind_leading_phrase(sent, opener, lex) if opener is not None and opener.lower_ in _LEADING_PREPS else None
+    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) and (led is None or t.i != led.i) or passive(t)
+               or plural_subject(t) for t in sent)
 
 
 def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],
@@ -413,6 +418,8 @@ def _statement_cut(sent: Span, lex) -> tuple[int, int] | None:
     statement's (character offsets), else None."""
     root = sent.root
     first = next((t for t in sent if t.pos_ not in _OPENERS and not t.is_space), None)
+    if first is not None and first.lower_ in _LEADING_PREPS:
+        first = _behind_leading_phrase(sent, first, lex) or first     # "for the stinky bits add ..., the smell goes"
     subject = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass", "expl")), None)
     if first is None or subject is None or root.pos_ not in ("VERB", "AUX") or first.i == root.i \
             or not (first.is_alpha and first.pos_ != "AUX" and lex.is_base_verb(first.lower_)):
@@ -458,9 +465,11 @@ def _behind_leading_phrase(sent: Span, first: Token, lex) -> Token | None:
     """"for the stinky bits add a splash of vinegar", "after about 5 min open the bag": a leading
     phrase with no comma behind it, whose noun the parser made the subject of the command's verb
     (a base form right behind that noun, with no auxiliary: "for the kids will love it" states; the
-    parser may make the verb agree with the noun: "for two heat zones/nsubj pile/VBP the coals ...")."""
+    parser may make the verb agree with the noun, "for two heat zones/nsubj pile/VBP the coals ...", or
+    read a past with the form of the base, "for two loaves split/VBD the dough")."""
     for v in sent:
-        if v.i > first.i + 1 and v.tag_ in ("VB", "VBP") and v.is_alpha and lex.is_base_verb(v.lower_) \
+        if v.i > first.i + 1 and (v.tag_ in ("VB", "VBP") or v.tag_ == "VBD" and v.lower_ == v.lemma_.lower()) \
+                and v.is_alpha and lex.is_base_verb(v.lower_) \
                 and not any(c.dep_ in ("aux", "auxpass") for c in v.children) \
                 and any(c.dep_ == "nsubj" and c.left_edge.i == first.i + 1 and c.right_edge.i == v.i - 1
                         for c in v.children):

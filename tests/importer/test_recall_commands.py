@@ -315,6 +315,9 @@ def test_a_state_tagged_as_the_root_behind_a_verb_taken_for_its_subject_is_still
     ("after about 10 min lift the lid and stir the sauce", [("lift", ["lid"]), ("stir", ["sauce"])]),
     ("for two layers pour half of the batter into each tin", [("pour", ["batter"])]),
     ("with wet hands shape the dough into balls", [("shape", ["dough"])]),
+    ("for two loaves split the dough in half and shape each piece into a ball", [("split", ["dough"]), ("shape", ["piece"])]),
+    # (and the statement behind the comma splice is cut off)
+    ("for the greasy spots add a drop of dish soap to the water, the grease lifts right off", [("add", ["soap"])]),
 ])
 def test_a_leading_phrase_with_no_comma_is_no_subject_of_the_command(importer, text, expected):
     """Forum lines drop the comma behind a leading phrase, and the parser makes its noun the subject of
