@@ -593,8 +593,15 @@ def _line_labels() -> frozenset[str]:
     return read_words(_LABELS_PATH)
 
 
+_NEEDED = re.compile(r"\s*(?:[-*]\s*)?(?:the\s+)?(?:what|things?|stuff|everything|items?|gear|kit)\s+"
+                     r"(?:you|we|i)(?:'ll|\s+will|\s+would|'d)?\s+need\b(?!\s+to\b)", re.IGNORECASE)
+
+
 def _advice_label(doc: Doc) -> bool:
-    """The line opens with a label of advice or of a list before a colon (``data/line_labels.txt``)."""
+    """The line opens with a label of advice or of a list before a colon (``data/line_labels.txt``),
+    or says what is needed ("what you need: ice cubes, a plastic bag, ...", "stuff you need: matches")."""
+    if _NEEDED.match(doc.text):
+        return True
     colon = next((t for t in doc[:3] if t.text == ":"), None)
     return colon is not None and colon.i > 0 and all(t.lower_ in _line_labels() for t in doc[:colon.i] if not t.is_space)
 

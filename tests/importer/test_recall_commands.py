@@ -331,3 +331,14 @@ def test_a_statement_behind_a_personal_pronoun_after_a_comma_splice_is_cut_from_
     assert [(i.verb.lemma, [o.noun.lemma for o in i.objects]) for i in _commands(
         importer, "and keep the saw sharp, a blunt one slips off the wood, i touch mine up with a file every month")] \
         == [("keep", ["saw"])]
+
+
+@pytest.mark.parametrize("text", [
+    "what you need: ice cubes, a plastic bag, a butter knife, dish soap, stain remover",
+    "stuff you need: matches or a lighter, a big handful of tinder",
+    "Things you'll need: a bucket, a sponge and a stepladder",
+])
+def test_a_line_of_what_is_needed_commands_nothing(importer, text):
+    """Forum lists open with "what you need:" (no label the list of line labels knows): no "stain
+    remover/VB" and no "stuff/VB matches"."""
+    assert _commands(importer, text) == ()
