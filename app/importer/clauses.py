@@ -616,7 +616,7 @@ def list_number(text: str, lex) -> int | None:
     return m.end() if m is not None and lex.is_base_verb(m.group(1).lower()) else None
 
 
-_ADVICE = frozenset({"tip", "tips", "note", "warning", "caution", "hint", "important"})
+_ADVICE = frozenset({"tip", "tips", "note", "warning", "caution", "hint", "important", "edit", "update", "ps"})
 
 
 def heading_label(doc: Doc, lex) -> int | None:

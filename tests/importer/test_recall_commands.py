@@ -342,3 +342,8 @@ def test_a_line_of_what_is_needed_commands_nothing(importer, text):
     """Forum lists open with "what you need:" (no label the list of line labels knows): no "stain
     remover/VB" and no "stuff/VB matches"."""
     assert _commands(importer, text) == ()
+
+
+def test_an_edit_label_of_a_forum_post_is_no_verb(importer):
+    """"edit: peanut butter also loosens gum ...": the label heads a remark, it edits nothing."""
+    assert _commands(importer, "edit: peanut butter also loosens gum if you dont have ice, lol") == ()
