@@ -222,6 +222,7 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
                 ante = parser.objects.mentioned(t for t in sent if start <= t.idx < end) or ante
             per_piece.append(built[n:])
         _share_raised_objects(sent.doc, pieces, per_piece)
+        _share_negation(sent.doc, pieces, per_piece)
         return ante
     trial = list(built)
     found = _parse(parser, sent, delta, trial, ante)
@@ -523,6 +524,12 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
                 then or not parser.lex.has_adjective(t.lower_) or nxt is not None and (nxt.pos_ in ("DET", "PRON") or nxt.like_num))):
             continue    # a content word mistaken; a real adjective only before its object ("clean the pan")
         objected = nxt is not None and (nxt.pos_ in ("DET", "PRON") or nxt.tag_ == "PRP$")   # "and toast it": no noun
+        # ("or scratch at it", "or twist while you throw": a phrase about a thing in view or a clause with
+        # a subject of its own; not a stuff, "a paste of soda and water into it")
+        objected = objected or nxt is not None and t.dep_ == "conj" and not parser.lex.is_substance(t.lower_) and (
+            nxt.pos_ == "ADP" and t.i + 2 < sent.end and doc[t.i + 2].lower_ in ("it", "them")
+            or nxt.pos_ == "SCONJ" and nxt.lower_ in ("while", "when", "until", "till") and t.i + 2 < sent.end
+            and doc[t.i + 2].lower_ in ("you", "it", "they", "we", "i"))
         if not objected and _like_its_partner(t, parser.lex) or (t.dep_ == "conj" and t.head.tag_ in ("JJ", "VBN", "VBG")):
             continue    # "with salt and pepper", "browned and tender": coordinated words of one kind
         if any(a.pos_ in ("VERB", "AUX") and a.dep_ in _CLAUSES for a in t.ancestors):
@@ -586,6 +593,17 @@ def _share_raised_objects(doc: Doc, pieces: list[tuple[int, int]], found: list[l
         if between == "and" and len(alone) == 1 and not (alone[0].objects or alone[0].preps) and nxt and nxt[0].objects \
                 and " " not in doc.text[pieces[k][0]:pieces[k][1]].strip():
             alone[0].objects = [replace(o, quantity=None) for o in nxt[0].objects]
+
+
+
+def _share_negation(doc: Doc, pieces: list[tuple[int, int]], found: list[list[_Instr]]) -> None:
+    """"never throw snow over your shoulder or twist ...", "don't rub the gum or scratch at it": a
+    command joined by a bare "or" to a negated one is negated too."""
+    for k in range(1, len(pieces)):
+        between = doc.text[pieces[k - 1][1]:pieces[k][0]].strip().lower()
+        if between == "or" and found[k - 1] and found[k - 1][-1].negated:
+            for b in found[k]:
+                b.negated = True
 
 
 @functools.lru_cache(maxsize=1)

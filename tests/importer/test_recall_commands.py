@@ -347,3 +347,13 @@ def test_a_line_of_what_is_needed_commands_nothing(importer, text):
 def test_an_edit_label_of_a_forum_post_is_no_verb(importer):
     """"edit: peanut butter also loosens gum ...": the label heads a remark, it edits nothing."""
     assert _commands(importer, "edit: peanut butter also loosens gum if you dont have ice, lol") == ()
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("dont pull the thread or tug at it while the glue is wet", [("pull", ["thread"], True), ("tug", [], True)]),
+    ("never lift the bag with your back or twist while you carry it", [("lift", ["bag"], True), ("twist", [], True)]),
+])
+def test_a_verb_the_parser_listed_as_a_noun_behind_or_is_a_command_negated_like_its_partner(importer, text, expected):
+    """"the thread or tug/NN at it", "your back or twist/NN while you ...": no noun takes "at it" or a
+    clause with a subject of its own; the command is negated as the one "or" joins it to."""
+    assert [(i.verb.lemma, [o.noun.lemma for o in i.objects], i.negated) for i in _commands(importer, text)] == expected
