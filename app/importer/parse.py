@@ -371,6 +371,11 @@ class SemanticParser:
         # for a preposition, is the thing)
         dobjs = [d for d in dobjs if not (_at_a_time(d) and (len(dobjs) > 1 and d.i != dobjs[0].i or Q.unit_of(d) is not None))]
         dobjs = [d for d in dobjs if not S.how_often(d)]     # "repeat this three times", "whisk the whole time"
+        # "take your trash/compound home/dobj": where to, and the noun before it is the thing taken
+        # ("your rubbish/JJ/amod home": a word WordNet has only as a noun)
+        dobjs = [next((c for c in d.children if c.i == d.i - 1 and (c.dep_ == "compound" or c.dep_ == "amod" and self.lex.has_noun(
+            c.lower_) and not self.lex.has_adjective(c.lower_))), d) if d.lower_ == "home" and not any(
+            c.dep_ == "det" for c in d.children) else d for d in dobjs]
         if lemma in ("let", "make"):   # "let the sauce/compound bubble/NN gently": the sauce, and what it does
             dobjs = [S.verb_ending_compound(d, self.lex) or d for d in dobjs]
         # "fold the top/dobj flap/dobj down": a word of position side by side with an object modifies it

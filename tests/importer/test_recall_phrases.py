@@ -947,3 +947,10 @@ def test_a_goal_hung_at_the_end_of_the_object_s_of_chain_is_the_action_s(parse):
     """"keep a set of keys/pobj in/prep<keys the drawer": the verb takes its thing to a place."""
     (ins,) = parse("Keep a small set of assorted keys in the hall drawer.")
     assert _core(ins)[2] == frozenset({("in", ("drawer",))})
+
+
+def test_home_behind_a_noun_the_parser_compounded_with_it_is_where_the_thing_goes(parse):
+    """"take your rubbish/compound home/dobj": the rubbish is taken; "clean the home" still cleans it."""
+    (taken,) = parse("take your rubbish home with you")
+    (cleaned,) = parse("Clean the home thoroughly.")
+    assert (_core(taken)[1], _core(cleaned)[1]) == (("rubbish",), ("home",))
