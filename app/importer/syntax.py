@@ -951,7 +951,11 @@ def command_in_clause(d: Token, command: Token, lex) -> bool:
     # ("wrap any ears you don't eat in foil and keep them in the fridge": a relative clause has its
     # object in the gap, so a verb behind it with a pronoun object of its own is the next command)
     back = head.dep_ == "relcl" and any(c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in d.children)
-    if not back and not (comma and j < d.i - 1) and any(c.dep_ == "nsubj" and c.lower_ in ("you", "we", "i") for c in head.children):
+    # (but a clause of time is done with its one verb: "wear gloves while you mix and keep the balls away
+    # from children", "take the ham out 2 hours before you bake it and heat the oven")
+    timed = any(c.dep_ == "mark" and c.lower_ in ("while", "before", "after") for c in head.children)
+    if not back and not timed and not (comma and j < d.i - 1) and any(
+            c.dep_ == "nsubj" and c.lower_ in ("you", "we", "i") for c in head.children):
         return False    # "if you treat them gently and keep them dry": the reader's, in the same clause
     # ("as soon as the cycle ends/VBZ and shake/VB each one": a base form shares no subject of a
     # verb that agrees with "it", so the clause has ended)

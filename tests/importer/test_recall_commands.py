@@ -357,3 +357,14 @@ def test_a_verb_the_parser_listed_as_a_noun_behind_or_is_a_command_negated_like_
     """"the thread or tug/NN at it", "your back or twist/NN while you ...": no noun takes "at it" or a
     clause with a subject of its own; the command is negated as the one "or" joins it to."""
     assert [(i.verb.lemma, [o.noun.lemma for o in i.objects], i.negated) for i in _commands(importer, text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Wear a mask while you sand and wipe the dust off with a damp cloth.", ["wear", "wipe_off"]),
+    ("Rinse the rice an hour before you cook it and drain it in a sieve.", ["rinse", "drain"]),
+    ("If you treat them gently and keep them dry, they last for years.", []),    # a condition goes on
+])
+def test_a_clause_of_time_ends_with_its_verb_and_the_next_verb_commands(importer, text, expected):
+    """"while you sand and wipe the dust off": behind "while", "before" or "after" the reader's clause
+    has one verb; a base-form verb with an object of its own after "and" is the next command."""
+    assert [i.verb.lemma for i in _commands(importer, text)] == expected
