@@ -543,7 +543,10 @@ class SemanticParser:
             return None     # "keep in mind that ...", "consider adding ...": advice, not an action
         if not (b.objects or b.preps or b.time) and not self.lex.takes_clause(b.lemma.split("_")[0]) and any(
                 c.dep_ == "ccomp" and any(g.dep_ == "nsubj" and g.tag_ not in ("WP", "WDT") for g in c.children) and (c.tag_ in ("VBZ", "VBP", "VBD") or any(
-                    g.dep_ == "aux" and g.tag_ == "MD" for g in c.children)) for c in verb.children):
+                    g.dep_ == "aux" and g.tag_ == "MD" for g in c.children))
+                and not any(g.tag_ == "WRB" and g.i < c.i for g in c.children) and c.i > verb.i for c in verb.children):
+            # ("watch where the shadows fall": an embedded question is what is watched; "seedlings need sun,
+            # so watch ...": the statement before the command is none of its clauses)
             return None     # "Drain cleaners can damage pipes": a verb that takes no clause heads none ("use what is there" is a thing)
         numbered = [c for c in verb.children if not (c.is_punct or c.dep_ == "intj")]
         if not (b.objects or b.preps or b.time) and numbered and all(c.like_num for c in numbered):

@@ -368,3 +368,13 @@ def test_a_clause_of_time_ends_with_its_verb_and_the_next_verb_commands(importer
     """"while you sand and wipe the dust off": behind "while", "before" or "after" the reader's clause
     has one verb; a base-form verb with an object of its own after "and" is the next command."""
     assert [i.verb.lemma for i in _commands(importer, text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Tomatoes need a lot of sun, so watch where the shadows fall in the afternoon.", ["watch"]),
+    ("Drain cleaners can damage old pipes.", []),
+])
+def test_a_statement_before_so_is_no_clause_of_the_command_behind_it(importer, text, expected):
+    """"..., so watch where the shadows fall": the statement before the command is none of its
+    complements (a verb that takes no clause heads no statement behind it: "drain cleaners can ...")."""
+    assert [i.verb.lemma for i in _commands(importer, text)] == expected
