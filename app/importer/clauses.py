@@ -242,7 +242,7 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
     # (found: the command it opens with, or the one that command governs, "begin by washing ...")
     if verb is None or any(b.offset == delta + verb.idx or b.verb.doc is sent.doc and verb in b.verb.ancestors
                            for b in trial[len(built):]):
-        if verb is not None and not stated and verb.pos_ != "VERB":
+        if verb is not None and not stated:
             # "Toast/NN the pine nuts/nsubj in a dry frying pan ...": the tagger missed the verb and the
             # parse hung its object elsewhere; behind the cue the whole phrase is the command's
             found = _reread_behind_cue(parser, sent, verb, delta, built, trial, ante) or found
@@ -280,7 +280,8 @@ def _reread_behind_cue(parser: SemanticParser, sent: Span, verb: Token, delta: i
     returned)."""
     retry, again = _behind_cue(parser, sent, verb, delta, built, ante)
     if len(retry) == len(trial) and _accepted(retry[len(built):]) and \
-            _grounding(retry[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical):
+            _grounding(retry[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical) \
+            or _accepted(retry[len(built):]) and _more_commands(trial[len(built):], retry[len(built):], parser.lex.physical, sent):
         trial[:] = retry
         return again
     return None

@@ -378,3 +378,12 @@ def test_a_statement_before_so_is_no_clause_of_the_command_behind_it(importer, t
     """"..., so watch where the shadows fall": the statement before the command is none of its
     complements (a verb that takes no clause heads no statement behind it: "drain cleaners can ...")."""
     assert [i.verb.lemma for i in _commands(importer, text)] == expected
+
+
+def test_of_two_readings_of_a_command_the_one_behind_the_cue_that_grounds_more_things_wins(importer):
+    """"Stir the ricotta, the egg and half of the parmesan together in a bowl" after a short first
+    sentence: the plain parse loses the list and the bowl; read behind "Please" the command keeps
+    them, and the reading that grounds more things is taken."""
+    *_, stir = _commands(importer, "3. Make the filling. Stir the ricotta, the egg and half of the parmesan together in a bowl.")
+    assert ([o.noun.lemma for o in stir.objects], [(p.word, [o.noun.lemma for o in p.objects]) for p in stir.preps]) \
+        == (["ricotta", "egg", "parmesan"], [("in", ["bowl"])])
