@@ -129,6 +129,8 @@ def _bare_noun(tokens, k: int, words, lex: Lexicon) -> bool:
     low = tok.lower_
     if _sweep(tokens, k, lex) or k > 0 and tokens[k - 1].lower_ == "by" and lex.by_body(low):
         return False    # "from top to bottom", "by hand": a manner, bare by nature
+    if k > 0 and tokens[k - 1].lower_ == "between" and low.endswith("s") and (lex.wn.morphy(low, "n") or low) != low:
+        return False    # "wait an hour between coats": a bare plural says when (lexicon.circumstantial)
     if k > 0 and lex.adverb_phrase(tokens[k - 1].lower_, low) and not (k + 1 < len(tokens) and tokens[k + 1].lower_ == "of"):
         return False    # "in place", "on top": an adverb of two words (WordNet's in_situ), no noun phrase
     if k + 1 < len(tokens) and tokens[k + 1].lower_ == "of":

@@ -475,6 +475,10 @@ class Lexicon:
             # "scrape the bits from its underside", "from the top of the ear" name the whole)
         if prep in ("on", "at") and any(c.dep_ == "amod" and c.lower_ in phrase_words()["levels"] for c in landmark.children):
             return False    # "on low speed", "at medium power": a setting of the device, kept
+        if prep == "between" and landmark.tag_ == "NNS" and landmark.dep_ == "pobj" and not any(
+                c.dep_ in ("det", "poss", "nummod", "amod", "compound", "conj") for c in landmark.children):
+            # (a list is a place: "tuck socks between towels and sheets")
+            return True     # "wait an hour between coats", "spray the brushes between washes": when, not where
         owned = any(c.dep_ == "poss" for c in landmark.children)
         if owned and prep in ("in", "into", "inside") and self.physical(lemma):
             return False    # a thing of one's own holds things, whatever WordNet's first senses: "keep it in its case"

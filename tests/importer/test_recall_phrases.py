@@ -954,3 +954,16 @@ def test_home_behind_a_noun_the_parser_compounded_with_it_is_where_the_thing_goe
     (taken,) = parse("take your rubbish home with you")
     (cleaned,) = parse("Clean the home thoroughly.")
     assert (_core(taken)[1], _core(cleaned)[1]) == (("rubbish",), ("home",))
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Wait an hour between coats.", set()),
+    ("Tuck socks between towels and sheets.", {("between", ("towel", "sheet"))}),
+    ("Tuck the socks between the towels and sheets.", {("between", ("towel", "sheet"))}),
+    ("Hold the thread between two fingers.", {("between", ("finger",))}),
+])
+def test_between_a_bare_plural_says_when_not_where(parse, text, preps):
+    """The golds keep "between the towels", "between two fingers" and drop "between coats", "between
+    washes": a bare plural is the gap between repetitions, a time."""
+    (ins,) = parse(text)
+    assert _core(ins)[2] == frozenset(preps)
