@@ -66,16 +66,20 @@ class Importer:
     def _action(self, ins: Instr) -> str | None:
         """The action concept the objects and goals call for; where they call for none beyond the
         verb's own, the one annotators usually gave the verb in that sense (``SenseCounts.usual_action``;
-        leave-one-set-out over the development sets: +10 of 5,614 instructions at the KB level)."""
+        leave-one-set-out over the development sets: +10 of 5,614 instructions at the KB level, and +21 of
+        6,167 more for senses with no concept of their own, which take a hypernym's)."""
         refined = refined_action(self.ontology, ins, self._noun_concept)
         mapped = self.senses.mapping.concepts_for_synset(ins.verb.synset or "")
         # (not where the particle or the complement made the action: "whisk in the sugar" adds it)
-        if refined is None or refined != ins.action or ins.action not in mapped:
+        # (a sense with no concept of its own took its action from a hypernym: what annotators gave
+        # the sense is better knowledge, "dab glue on the knot" applies it)
+        if refined is None or refined != ins.action or mapped and ins.action not in mapped:
             return refined
         usual = self.senses.counts.usual_action(ins.verb.lemma, ins.verb.synset)
         # (nor where the objects chose between the sense's own concepts: melting wax is no melting of
-        # food; nor for a narrower action, which is the objects' and goals' to call for)
-        if usual is None or usual in mapped or not self.ontology.has_class(usual) or self.ontology.is_a(usual, refined):
+        # food; nor for a narrower action, which is the objects' and goals' to call for -- unless the
+        # sense has no concept of its own and the broader one is a hypernym's)
+        if usual is None or usual in mapped or not self.ontology.has_class(usual) or mapped and self.ontology.is_a(usual, refined):
             return refined
         return usual
 

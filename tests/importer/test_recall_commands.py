@@ -387,3 +387,10 @@ def test_of_two_readings_of_a_command_the_one_behind_the_cue_that_grounds_more_t
     *_, stir = _commands(importer, "3. Make the filling. Stir the ricotta, the egg and half of the parmesan together in a bowl.")
     assert ([o.noun.lemma for o in stir.objects], [(p.word, [o.noun.lemma for o in p.objects]) for p in stir.preps]) \
         == (["ricotta", "egg", "parmesan"], [("in", ["bowl"])])
+
+
+def test_a_sense_with_no_concept_of_its_own_takes_the_action_annotators_usually_gave_it(importer):
+    """dab.v.01 has no concept in the mapping table; its hypernym's (putting) is broader than what the
+    golds give "dab" in that sense eleven times out of eleven: applying stuff to a surface."""
+    (ins,) = _commands(importer, "Dab a little glue on the knot.")
+    assert (ins.verb.synset, ins.action) == ("dab.v.01", "ApplyingStuffToSurface")
