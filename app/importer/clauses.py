@@ -244,7 +244,8 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
                            for b in trial[len(built):]):
         if verb is not None and not stated:
             # "Toast/NN the pine nuts/nsubj in a dry frying pan ...": the tagger missed the verb and the
-            # parse hung its object elsewhere; behind the cue the whole phrase is the command's
+            # parse hung its object elsewhere; behind the cue the whole phrase is the command's (and a
+            # found command may lose its list or its place in context: "Stir the ricotta, the egg and ...")
             found = _reread_behind_cue(parser, sent, verb, delta, built, trial, ante) or found
         built[:] = trial
         return found
@@ -275,9 +276,9 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
 
 def _reread_behind_cue(parser: SemanticParser, sent: Span, verb: Token, delta: int, built: list[_Instr],
                        trial: list[_Instr], ante: Obj | None) -> Obj | None:
-    """Parse the sentence from its mis-tagged verb on behind the imperative cue; when that reading
-    finds as many commands, grounded on more things, ``trial`` becomes it (and its antecedent is
-    returned)."""
+    """Parse the sentence from its first verb on behind the imperative cue; when that reading finds
+    as many commands, grounded on more things, or every command of ``trial`` and more that act on
+    things, ``trial`` becomes it (and its antecedent is returned)."""
     retry, again = _behind_cue(parser, sent, verb, delta, built, ante)
     if len(retry) == len(trial) and _accepted(retry[len(built):]) and \
             _grounding(retry[len(built):], parser.lex.physical) > _grounding(trial[len(built):], parser.lex.physical) \
@@ -594,7 +595,6 @@ def _share_raised_objects(doc: Doc, pieces: list[tuple[int, int]], found: list[l
         if between == "and" and len(alone) == 1 and not (alone[0].objects or alone[0].preps) and nxt and nxt[0].objects \
                 and " " not in doc.text[pieces[k][0]:pieces[k][1]].strip():
             alone[0].objects = [replace(o, quantity=None) for o in nxt[0].objects]
-
 
 
 def _share_negation(doc: Doc, pieces: list[tuple[int, int]], found: list[list[_Instr]]) -> None:

@@ -343,6 +343,14 @@ class SemanticParser:
             self.add_prep(g, p, ante)
         return g
 
+    def _taken_home(self, d: Token) -> Token | None:
+        """"take your trash/compound home/dobj": home says where to, the noun before it is the thing
+        ("your rubbish/JJ/amod home": a word WordNet has only as a noun), else None."""
+        if d.lower_ != "home" or any(c.dep_ == "det" for c in d.children):
+            return None
+        return next((c for c in d.children if c.i == d.i - 1 and (c.dep_ == "compound" or c.dep_ == "amod" and (
+            self.lex.has_noun(c.lower_) and not self.lex.has_adjective(c.lower_)))), None)
+
     def _object_tokens(self, verb: Token, lemma: str, has_particle: bool, prep_toks: list[Token],
                        forced_object: Token | None) -> tuple[str, list[Token], Token | None, str | None]:
         """The tokens of the things acted on (and the verb lemma, when a preposition turns out to
@@ -371,11 +379,7 @@ class SemanticParser:
         # for a preposition, is the thing)
         dobjs = [d for d in dobjs if not (_at_a_time(d) and (len(dobjs) > 1 and d.i != dobjs[0].i or Q.unit_of(d) is not None))]
         dobjs = [d for d in dobjs if not S.how_often(d)]     # "repeat this three times", "whisk the whole time"
-        # "take your trash/compound home/dobj": where to, and the noun before it is the thing taken
-        # ("your rubbish/JJ/amod home": a word WordNet has only as a noun)
-        dobjs = [next((c for c in d.children if c.i == d.i - 1 and (c.dep_ == "compound" or c.dep_ == "amod" and self.lex.has_noun(
-            c.lower_) and not self.lex.has_adjective(c.lower_))), d) if d.lower_ == "home" and not any(
-            c.dep_ == "det" for c in d.children) else d for d in dobjs]
+        dobjs = [self._taken_home(d) or d for d in dobjs]
         if lemma in ("let", "make"):   # "let the sauce/compound bubble/NN gently": the sauce, and what it does
             dobjs = [S.verb_ending_compound(d, self.lex) or d for d in dobjs]
         # "fold the top/dobj flap/dobj down": a word of position side by side with an object modifies it
