@@ -307,7 +307,8 @@ class SemanticParser:
                               and c.lower_ in S.GOAL_PREPS and c not in prep_toks]
         for prt, ground in landed:
             objs = [o for t in S.coordinated(ground) for o, _ in self.objects.build_all(t, b, ante)]
-            if objs:
+            # (a path is no post-condition of moving a thing: "run your hand down/prt each leg")
+            if objs and not (b.objects and self.lex.complex_preposition(prt.lower_) == "path"):
                 b.preps.append((prt.lower_, objs))
         if place is not None and b.objects:
             b.preps.append((place.lower_, list(b.objects)))

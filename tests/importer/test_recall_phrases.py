@@ -907,6 +907,7 @@ def test_on_each_or_both_sides_says_how_not_where(parse, text, preps):
     ("Pull the squeegee down the window in one stroke.", set()),
     ("Cut small notches along the rim of the lid with scissors.", {("with", ("scissors",))}),
     ("Push the thread through the eye of the needle and into the cloth.", {("into", ("cloth",))}),
+    ("Run your hand down each leg of the table.", set()),      # "down" the parser made a particle
 ])
 def test_the_path_a_thing_moves_along_is_no_post_condition(parse, text, preps):
     """The golds never keep "through", "down" or "up" (0 of 5,614 instructions) and "along" once: the way
