@@ -734,6 +734,10 @@ class SemanticParser:
                 b.quantity_tokens |= qtoks
                 if obj.quantity is not None and obj.quantity.unit != "piece":   # "with a pinch of soda", not "on one side"
                     b.quantities.append(obj.quantity)
+            if found and word == "to" and not self.lex.physical(self.lex.noun_lemma(lm.lemma_.lower(), lm.lower_)):
+                for q in lm.children:   # "bring it to a boil in a saucepan": a state has no place, the action has
+                    if q.dep_ == "prep" and q.lower_ in ("in", "on", "over", "inside"):
+                        self.add_prep(b, q, ante)
         if objs and word == "for" and not self.lex.seeks(b.lemma):
             return      # "season it for extra flavor": a purpose, no place ("check for steam" seeks it)
         if objs and any(w == word and [o.noun.lemma for o in os] == [o.noun.lemma for o in objs] for w, os in b.preps):

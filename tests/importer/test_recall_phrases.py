@@ -968,3 +968,9 @@ def test_between_a_bare_plural_says_when_not_where(parse, text, preps):
     washes": a bare plural is the gap between repetitions, a time."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
+
+
+def test_a_place_hung_on_the_state_a_thing_is_brought_to_is_the_action_s(parse):
+    """"to a simmer in/prep<simmer a small saucepan": a state has no place; the saucepan is where it happens."""
+    bring, _ = parse("Bring the milk, the sugar and the vanilla to a simmer in a small saucepan, then take the pan off the heat.")
+    assert _core(bring)[2] == frozenset({("to", ("simmer",)), ("in", ("saucepan",))})
