@@ -85,6 +85,9 @@ def continued(verb: Token, lemma: str) -> Token | None:
 
 def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Word | None:
     """The word the clause behind the object says of it (module docstring), or None."""
+    happening = _verb_ending_object(verb, lemma, small, lex)
+    if happening is not None:
+        return Word(happening.lower_, "VERB")     # "let the stock/compound simmer/NN": simmering
     if small is not None:
         if lemma in CAUSATIVES and small.dep_ in ("ccomp", "xcomp") and lex.is_base_verb(small.lower_):
             return Word(small.lower_, "VERB")   # "let the syrup cool/JJ": a bare infinitive behind "let"
@@ -111,6 +114,16 @@ def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Wo
         return Word(kept.lemma_.lower(), "VERB")
     asked = question(verb, lemma, lex)     # "check if they are done": tagged as its "if", a subordinator
     return Word(asked.lemma_.lower(), "SCONJ") if asked is not None else None
+
+
+def _verb_ending_object(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Token | None:
+    """The object (or small-clause subject) of "let" or "make" that is a base verb behind the noun it
+    is the action of (``syntax.verb_ending_compound``)."""
+    if lemma not in ("let", "make"):
+        return None
+    heads = [c for c in verb.children if c.dep_ == "dobj"]
+    heads += [s for s in small.children if s.dep_ in SMALL_SUBJECTS] if small is not None else []
+    return next((h for h in heads if S.verb_ending_compound(h, lex) is not None), None)
 
 
 def question(verb: Token, lemma: str, lex: Lexicon) -> Token | None:

@@ -100,6 +100,7 @@ class FormalBuilder:
 
 _NOT_GOALS = frozenset({"source", "instrument", "time", "part"})
 _REMOVING = "RemovingSomething"
+_PUTTING = "PuttingSomethingSomewhere"
 _MOVING_SOMETHING = ("PuttingSomethingSomewhere", "PullingAnObject", "Moving")
 LEFT_ALONE = "LeavingAsIs"
 
@@ -151,11 +152,14 @@ def complement_action(ontology, ins: Instr) -> str | None:
     mapping = load_mapping()
     # ("keep whisking": keeping on is the gerund's action, whatever kind of verb it is)
     kept = ins.verb.lemma in CONTINUING and ins.complement.pos == "VERB"
+    # ("let the glue set": what is let happen happens to the thing, nobody puts it anywhere)
+    let = ins.verb.lemma in LETTING and ins.complement.pos == "VERB"
     for sense in get_wordnet().synsets(ins.complement.lemma, "v")[:3]:
         if sense.lexname() not in _COMPLEMENT_LEXNAMES and not kept:
             continue
         for concept in mapping.concepts_for_synset(sense.name()):
-            if ontology.has_class(concept) and ontology.is_action(concept) and concept not in _KEEPING_STILL:
+            if ontology.has_class(concept) and ontology.is_action(concept) and concept not in _KEEPING_STILL \
+                    and not (let and ontology.is_a(concept, _PUTTING)):
                 return concept
     return None
 

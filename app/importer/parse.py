@@ -464,6 +464,8 @@ class SemanticParser:
                 dobjs = [next((g for g in s.children if g.dep_ == "nsubj" and g.i < s.i), s)
                          for s in small.children if s.dep_ in C.SMALL_SUBJECTS
                          and not (s.i + 2 == small.i and s.doc[s.i + 1].text == "-")]
+                if lemma in ("let", "make"):    # ("let the stock/compound simmer/nsubj, uncovered")
+                    dobjs = [S.verb_ending_compound(d, self.lex) or d for d in dobjs]
                 prep_toks += [p for p in small.children if p.dep_ == "prep"]
         if not dobjs:   # "choose what settings to use": the object sits in the question
             dobjs = [d for c in verb.children if c.dep_ in ("xcomp", "ccomp") for d in c.children

@@ -394,3 +394,20 @@ def test_a_sense_with_no_concept_of_its_own_takes_the_action_annotators_usually_
     golds give "dab" in that sense eleven times out of eleven: applying stuff to a surface."""
     (ins,) = _commands(importer, "Dab a little glue on the knot.")
     assert (ins.verb.synset, ins.action) == ("dab.v.01", "ApplyingStuffToSurface")
+
+
+@pytest.mark.parametrize("text, thing, complement, action", [
+    # the parser made the noun a modifier of the verb ("the broth/compound simmer/NN", "the
+    # mixture/amod rest/NN"): the noun is the thing, the verb what it does
+    ("Lower the flame and let the broth simmer, covered, for 40 minutes.", "broth", Word("simmer", "VERB"), "SimmeringFood"),
+    ("Let the batter rest for an hour before you fry it.", "batter", Word("rest", "VERB"), "LeavingAsIs"),
+])
+def test_a_verb_the_parser_made_the_head_of_the_object_of_let_is_what_the_thing_does(importer, text, thing, complement, action):
+    *_, let = _commands(importer, text)
+    assert (let.verb.lemma, [o.noun.lemma for o in let.objects], let.complement, let.action) == ("let", [thing], complement, action)
+
+
+def test_what_is_let_happen_to_a_thing_puts_it_nowhere(importer):
+    """WordNet's first sense of "set" is putting; a thing let set is only left alone to harden."""
+    (ins,) = _commands(importer, "Let the varnish set overnight.")
+    assert ([o.noun.lemma for o in ins.objects], ins.action) == (["varnish"], "LeavingAsIs")
