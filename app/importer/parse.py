@@ -206,8 +206,10 @@ class SemanticParser:
                 lemma = phrasal
             elif prt.dep_ == "prt":
                 loose = prt.lower_
-        prep_toks = [c for c in verb.children if (c.dep_ == "prep" or (c.dep_ == "dative" and c.pos_ == "ADP"))
-                     and all(c.i != p.i for p in particles)]    # "bring to a boil": "to" taken for a dative
+        # ("bring to a boil": "to" taken for a dative; "keep it in/oprd the fridge": a place taken for a state)
+        prep_toks = [c for c in verb.children if (c.dep_ == "prep" or c.dep_ in ("dative", "oprd") and c.pos_ == "ADP"
+                                                  and any(g.dep_ == "pobj" for g in c.children))
+                     and all(c.i != p.i for p in particles)]
         prep_toks += [c for c in go.children if c.dep_ == "prep"] if go is not None else []     # ("let go of the rope")
         # "pull the stopper straight up and out/conj<up of the drain": a phrase coordinated with an adverb
         prep_toks += [g for c in verb.children if c.dep_ in ("advmod", "prt") for g in c.children

@@ -419,3 +419,10 @@ def test_a_relation_the_parser_hung_on_the_object_is_the_actions(parse, text, ex
 def test_a_containers_fill_is_an_amount_of_the_stuff(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_a_place_the_parser_took_for_the_state_of_the_object_is_the_action_s(parse):
+    """"keep it in/oprd the fridge": a preposition with its landmark is no resulting state."""
+    *_, keep = parse("Fold the dough into a ball, or press it into a disc in a sheet of plastic wrap, "
+                     "and keep it in the fridge for up to 3 days.")
+    assert _core(keep) == ("keep", ("dough",), frozenset({("in", ("fridge",))}))
