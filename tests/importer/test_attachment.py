@@ -89,6 +89,12 @@ def test_where_a_thing_taken_out_is_says_which_thing(parse, text, expected):
     ("Cut the stems at an angle.", ("cut", ("stem",), frozenset())),
     ("Stir the sauce in a circle with a whisk.", ("stir", ("sauce",), frozenset({("with", ("whisk",))}))),
     ("Fold the napkin in half.", ("fold", ("napkin",), frozenset({("in", ("half",))}))),   # the result
+    # the portions a thing is handled in
+    ("Add the warm milk in small amounts, whisking all the time.", ("add", ("milk",), frozenset())),
+    ("Pull the old wallpaper off in long strips.", ("pull_off", ("wallpaper",), frozenset())),
+    ("Break the chocolate off in chunks.", ("break_off", ("chocolate",), frozenset())),
+    # ... but a mixture's parts are of its stuff
+    ("Soak the brushes in equal parts of vinegar and water.", ("soak", ("brush",), frozenset({("in", ("vinegar", "water"))}))),
 ])
 def test_an_arrangement_or_shape_is_a_manner_not_a_place(parse, text, expected):
     (ins,) = parse(text)
