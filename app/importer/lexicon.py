@@ -38,6 +38,14 @@ _CHOOSING = frozenset({"choose.v.01"})
 _REGIONS = frozenset({"opening.n.01", "space.n.02", "crevice.n.01"})
 
 
+def verb_stem(wn: WordNetCorpusReader, lemma: str) -> str:
+    """The verb WordNet knows for ``lemma``: itself, or for a doing again that WordNet lacks
+    ("rehang", "reattach", "refold") the verb done again, whose senses it has."""
+    if wn.lemmas(lemma, "v") or not lemma.startswith("re") or len(lemma) < 5 or not lemma.isalpha():
+        return lemma
+    return lemma[2:] if wn.lemmas(lemma[2:], "v") and wn.morphy(lemma[2:], "v") == lemma[2:] else lemma
+
+
 def read_words(path: Path) -> frozenset[str]:
     """The words of a word-list data file: whitespace separated, '#' starts a comment."""
     words: set[str] = set()
@@ -143,7 +151,7 @@ class Lexicon:
         return False
 
     def _has_verb(self, lemma: str) -> bool:
-        return bool(self.wn.lemmas(lemma, "v"))
+        return bool(self.wn.lemmas(verb_stem(self.wn, lemma), "v"))
 
     def _has_noun(self, lemma: str) -> bool:
         return bool(self.wn.synsets(lemma, "n"))
@@ -223,7 +231,8 @@ class Lexicon:
 
     def _is_base_verb(self, word: str) -> bool:
         """A verb in its base form (a sentence-initial one is then the imperative verb)."""
-        return word.isalpha() and bool(self.wn.lemmas(word, "v")) and self.wn.morphy(word, "v") == word
+        stem = verb_stem(self.wn, word)
+        return word.isalpha() and bool(self.wn.lemmas(stem, "v")) and self.wn.morphy(stem, "v") == stem
 
     def placeless(self, lemma: str) -> bool:
         """A verb that neither moves, touches nor heats its object (WordNet's first sense is one of

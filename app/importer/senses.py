@@ -30,7 +30,7 @@ import re
 from dataclasses import replace
 
 from app.importer.complements import CONTINUING
-from app.importer.lexicon import DIRECTIONS, PHYSICAL, phrase_words
+from app.importer.lexicon import DIRECTIONS, PHYSICAL, phrase_words, verb_stem
 from app.importer.sense_context import ContextModel, context_words
 from app.importer.sense_counts import COUNTS_PATH, STUFF, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
@@ -38,6 +38,7 @@ from app.importer.types import Instr, Obj, Prep, Word
 __all__ = ["COUNTS_PATH", "SenseCounts", "SenseDisambiguator", "train"]
 
 _MENTAL = {"verb.emotion", "verb.cognition", "verb.perception", "verb.stative", "verb.communication", "verb.social"}
+_CHECKING = "CheckingWhetherConditionObtains"    # the one thinking a robot does: finding out whether something holds
 _SUPPORT_VERBS = frozenset({"have", "take", "give", "get", "make", "spend"})    # "have fun", "give it a try"
 _ABSTRACT = {"noun.act", "noun.event", "noun.feeling", "noun.cognition", "noun.time",
              "noun.motive"}    # what no robot can act on
@@ -207,7 +208,7 @@ class SenseDisambiguator:
         filled = self._filled_slots(ins, objects, annotated_preps)
         # a particle "in" with no place where the thing goes: it is worked into what is there
         incorporated = ins.particle == "in" and bool(objects) and not any(p.word in ("in", "into") for p in ins.preps)
-        cands = [s.name() for s in self.wn.synsets(lemma, "v")]
+        cands = [s.name() for s in self.wn.synsets(verb_stem(self.wn, lemma), "v")]
         # ("whisk in the sugar", "fold in the chocolate": no sense adds, so the one that mixes does)
         working_in = [n for n in cands if self._incorporates(n, (_ADDING,))] or [
             n for n in cands if self._incorporates(n, _MIXING)] if incorporated else []
@@ -303,7 +304,7 @@ class SenseDisambiguator:
         if not concepts:
             return None
         if lemma:
-            forms = _gerunds(lemma.split("_")[0])
+            forms = _gerunds(verb_stem(self.wn, lemma.split("_")[0]))    # ("rehang": hanging)
             for c in concepts:
                 words = {w.lower() for w in re.findall(r"[A-Z][a-z]+", c)}
                 if words & forms and (c == concepts[0] or not self.onto.is_a(concepts[0], c)):
@@ -439,8 +440,12 @@ class SenseDisambiguator:
         if ins.verb.lemma in phrase_words()["reader_body"] and ins.objects and all(
                 [s.lexname() for s in self.wn.synsets(o.noun.lemma, "n")[:1]] == ["noun.body"] for o in ins.objects):
             return False    # "stretch your legs", whatever sense of "stretch" the annotations favour
+        if bare and lexname == "verb.cognition":
+            # ("lift the lid and check", "then check for doneness": a check the robot can make;
+            # "remember", "reflect" are the reader's)
+            return any(self.onto.is_a(c, _CHECKING) for s in ins.verb.candidates[:1] for c in self._action_concepts(s))
         if bare:
-            return lexname not in ("verb.emotion", "verb.cognition") and (mapped or lexname not in _MENTAL)
+            return lexname != "verb.emotion" and (mapped or lexname not in _MENTAL)
         return mapped or lexname != "verb.emotion"
 
 

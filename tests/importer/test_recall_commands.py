@@ -411,3 +411,23 @@ def test_what_is_let_happen_to_a_thing_puts_it_nowhere(importer):
     """WordNet's first sense of "set" is putting; a thing let set is only left alone to harden."""
     (ins,) = _commands(importer, "Let the varnish set overnight.")
     assert ([o.noun.lemma for o in ins.objects], ins.action) == (["varnish"], "LeavingAsIs")
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Lift the lid and check.", [("lift", ("lid",)), ("check", ())]),
+    ("Grill the steaks for 4 minutes, then check for doneness.", [("grill", ("steak",)), ("check", ())]),
+    ("Think it over and remember.", []),     # the reader's own thinking
+])
+def test_a_bare_check_is_a_command_and_other_bare_thinking_none(importer, text, expected):
+    """"check" alone finds out whether something holds, which a robot can do; "remember" is the reader's."""
+    assert [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in _commands(importer, text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Rehang the curtains on the rail.", ("rehang", "Hanging-Putting")),
+    ("Reattach the nozzle to the hose.", ("reattach", "AttachingSomething")),
+])
+def test_doing_again_a_verb_wordnet_lacks_has_the_verb_s_senses(importer, text, expected):
+    """WordNet has no "rehang" or "reattach": the senses are those of the verb done again."""
+    (ins,) = _commands(importer, text)
+    assert (ins.verb.lemma, ins.action) == expected
