@@ -41,6 +41,15 @@ class VerbFinder:
             # "Don't overfill/advcl it: a thin row ... is/ROOT easier", "dont put/ccomp them in the dryer
             # ..., the heat sets/ROOT ...": a negated command the parser hung below the statement after it
             return first.head, None, False
+        if first is not None and first.dep_ == "mark" and first.head.dep_ == "advcl":
+            # "if you used soap, rinse/ccomp both sides ..., otherwise the soap leaves/ROOT a film": the
+            # command behind a leading condition, which the parser hung below the statement after it
+            main = first.head.head
+            if main.tag_ in ("VB", "VBP") and main.dep_ in ("advcl", "ccomp") and main.head.dep_ == "ROOT" \
+                    and first.head.i < main.i < main.head.i and main.doc[main.i - 1].text == "," \
+                    and not any(c.dep_ in ("mark", "aux", "nsubj") for c in main.children) \
+                    and not self._is_imperative(main.head, False):
+                return main, None, False
         if first is None or first.pos_ == "AUX" or not self.lex.is_base_verb(first.lower_):
             return sent.root, None, False
         if first.dep_ == "ROOT":

@@ -96,3 +96,13 @@ def test_start_by_doing_is_the_doing(parse, text, expected):
 ])
 def test_keep_doing_is_the_doing(parse, text, expected):
     assert [_core(i) for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("If the sauce is too thick, add a splash of water, otherwise it burns.", ("add", ("water",), frozenset())),
+    ("If you have no funnel, pour the oil in slowly: it spills easily.", ("pour", ("oil",), frozenset())),
+])
+def test_a_command_behind_a_leading_condition_hung_below_the_statement_after_it(parse, text, expected):
+    """The parser made the command the complement of the statement that follows it."""
+    (ins,) = parse(text)
+    assert _core(ins) == expected
