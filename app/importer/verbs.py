@@ -57,7 +57,7 @@ class VerbFinder:
         if first.head.dep_ == "ROOT" and first.dep_ in ("amod", "compound", "nmod", "punct", "dep") \
                 and first.head.pos_ in ("NOUN", "PROPN") and first.i < first.head.i:
             return first, first.head, True
-        if first.tag_ == "VB" and first.dep_ in ("advcl", "ccomp") and first.head.dep_ == "ROOT" and first.i < first.head.i \
+        if first.tag_ in ("VB", "VBP") and first.dep_ in ("advcl", "ccomp") and first.head.dep_ == "ROOT" and first.i < first.head.i \
                 and not any(c.dep_ in ("mark", "aux", "nsubj") for c in first.children) \
                 and not self._is_imperative(first.head, False):
             # a clause that opens with a bare base-form verb and no subordinator is the command; the

@@ -432,3 +432,12 @@ def test_a_place_the_parser_took_for_the_state_of_the_object_is_the_action_s(par
     *_, keep = parse("Fold the dough into a ball, or press it into a disc in a sheet of plastic wrap, "
                      "and keep it in the fridge for up to 3 days.")
     assert _core(keep) == ("keep", ("dough",), frozenset({("in", ("fridge",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Hold the frame by its edges and lift it off the wall.", ("hold", ("frame",), frozenset())),
+    ("Carry the tray by the handles.", ("carry", ("tray",), frozenset())),
+    ("Put the boots by the door.", ("put", ("boot",), frozenset({("by", ("door",))}))),   # a place beside
+])
+def test_behind_a_verb_of_holding_by_names_the_part_held(parse, text, expected):
+    assert _core(parse(text)[0]) == expected

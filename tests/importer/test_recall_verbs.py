@@ -106,3 +106,10 @@ def test_a_command_behind_a_leading_condition_hung_below_the_statement_after_it(
     """The parser made the command the complement of the statement that follows it."""
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+def test_an_opening_base_verb_tagged_present_that_the_parser_hung_below_a_statement_is_the_command(parse):
+    """"always handle/VBP/advcl the glasses ..., the oils ... leave/ROOT smudges": the forum line's commands."""
+    found = [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects), i.negated) for i in parse(
+        "always handle the glasses by the stems and the feet, never touch the bowls, the oils from your skin leave smudges like paint")]
+    assert found == [("handle", ("glass",), False), ("touch", ("bowl",), True)]

@@ -346,12 +346,13 @@ def test_household_things_outside_the_kitchen_are_known_to_the_ontology(text, le
 
 
 def test_by_a_kind_or_a_quality_is_how_things_are_sorted_not_where(parse):
-    """"sort the toys by type" (also with the article the telegraphic reading adds); "by the handle" is where it is held."""
+    """"sort the toys by type" (also with the article the telegraphic reading adds); beside a door
+    "by" is a place.  ("lift the pot by the handles" names the part held: test_attachment.py.)"""
     from .conftest import core
     (ins,) = parse("Sort the toys by type.")
     assert core(ins) == ("sort", ("toy",), frozenset())
-    (held,) = parse("Lift the pot by the handles.")
-    assert core(held) == ("lift", ("pot",), frozenset({("by", ("handle",))}))
+    (placed,) = parse("Stand the umbrella by the door.")
+    assert core(placed) == ("stand", ("umbrella",), frozenset({("by", ("door",))}))
 
 
 def test_a_particle_behind_the_object_is_counted_apart_from_one_beside_the_verb():
