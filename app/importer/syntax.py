@@ -249,6 +249,11 @@ def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
                        and c.pos_ in ("NOUN", "PROPN")), None)
         if before is not None:
             return before
+    if dobj.tag_ == "NN" and lex.tagged_count(dobj.lower_, "r") >= 10 * max(1, lex.tagged_count(dobj.lower_, "n")):
+        # "stir the eggnog/compound well/NN": a word used ten times as often as an adverb says how
+        before = next((c for c in dobj.children if c.dep_ == "compound" and c.i == dobj.i - 1 and c.pos_ in ("NOUN", "PROPN")), None)
+        if before is not None:
+            return before
     if dobj.pos_ in ("VERB", "AUX"):
         subject = next((c for c in dobj.children if c.dep_ == "nsubj" and c.pos_ in ("NOUN", "PROPN")
                         and c.left_edge.i == verb.i + 1), None)

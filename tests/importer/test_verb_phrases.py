@@ -215,3 +215,9 @@ def test_a_verb_wordnet_writes_with_the_word_behind_its_hyphen_is_one_verb(parse
     """spaCy splits "stir-fry" in three; WordNet has stir_fry."""
     (ins,) = parse("Stir-fry the beef for 2 minutes.")
     assert _core(ins)[:2] == ("stir_fry", ("beef",))
+
+
+def test_an_adverb_the_parser_made_the_head_of_the_object_says_how(parse):
+    """"mix the tzatziki/compound well/NN": "well" is used far more as an adverb than as a noun."""
+    (ins,) = parse("Mix the tzatziki well.")
+    assert _core(ins) == ("mix", ("tzatziki",), frozenset())
