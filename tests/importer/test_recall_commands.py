@@ -431,3 +431,14 @@ def test_doing_again_a_verb_wordnet_lacks_has_the_verb_s_senses(importer, text, 
     """WordNet has no "rehang" or "reattach": the senses are those of the verb done again."""
     (ins,) = _commands(importer, text)
     assert (ins.verb.lemma, ins.action) == expected
+
+
+@pytest.mark.parametrize("text, action", [
+    ("Don't crowd the skillet.", "FillingProcess"),            # crowd.v.02: fill to overflowing
+    ("Unhook the leash from the collar.", "RemovingSomething"),
+    ("Tow the trailer to the ramp.", "PullingAnObject"),
+    ("Cut out the stem.", "RemovingSomething"),                 # cut_out.v.01: delete or remove
+])
+def test_household_verbs_map_to_actions(importer, text, action):
+    (ins,) = _commands(importer, text)
+    assert ins.action == action
