@@ -501,9 +501,10 @@ class Lexicon:
         if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
             return True
         if prep in ("in", "at") and (names[0] == "noun.shape" or lemma in phrase_words()["manner"]) \
-                and not any(c.dep_ == "poss" or lemma == "part" and c.dep_ == "prep" and c.lower_ == "of"
+                and not any(c.dep_ == "poss" or lemma in ("part", "sheet") and c.dep_ == "prep" and c.lower_ == "of"
                             for c in landmark.children):
-            # ("soak them in equal parts of vinegar and water": a mixture, the stuff of its parts)
+            # ("soak them in equal parts of vinegar and water": a mixture, the stuff of its parts;
+            # "roll it in a sheet of parchment": the stuff wrapped round)
             return True     # "in rows", "in a circle", "at an angle", "in a thin stream": an arrangement, a manner
         if prep == "in" and lemma in phrase_words()["conditions"]:
             return True     # "more often in hot weather": when, not where

@@ -93,7 +93,10 @@ def test_where_a_thing_taken_out_is_says_which_thing(parse, text, expected):
     ("Add the warm milk in small amounts, whisking all the time.", ("add", ("milk",), frozenset())),
     ("Pull the old wallpaper off in long strips.", ("pull_off", ("wallpaper",), frozenset())),
     ("Break the chocolate off in chunks.", ("break_off", ("chocolate",), frozenset())),
-    # ... but a mixture's parts are of its stuff
+    ("Peel the pastry off the mat in one sheet.", ("peel", ("pastry",), frozenset({("off", ("mat",))}))),
+    ("Fry the cutlets for 3 minutes per side.", ("fry", ("cutlet",), frozenset())),        # how much of each, no place
+    # ... but a mixture's parts are of its stuff, and a sheet of a stuff is wrapped round
+    ("Roll the dough into a log in a sheet of parchment.", ("roll", ("dough",), frozenset({("into", ("log",)), ("in", ("parchment",))}))),
     ("Soak the brushes in equal parts of vinegar and water.", ("soak", ("brush",), frozenset({("in", ("vinegar", "water"))}))),
 ])
 def test_an_arrangement_or_shape_is_a_manner_not_a_place(parse, text, expected):
