@@ -438,6 +438,8 @@ def test_doing_again_a_verb_wordnet_lacks_has_the_verb_s_senses(importer, text, 
     ("Unhook the leash from the collar.", "RemovingSomething"),
     ("Tow the trailer to the ramp.", "PullingAnObject"),
     ("Cut out the stem.", "RemovingSomething"),                 # cut_out.v.01: delete or remove
+    ("Tip the cooked beans into a colander.", "PuttingSomethingSomewhere"),     # tipped into a place: put there
+    ("Tip the bottle slightly.", "TiltingAnObject"),
 ])
 def test_household_verbs_map_to_actions(importer, text, action):
     (ins,) = _commands(importer, text)

@@ -707,8 +707,10 @@ refinements:
   - {from: [TouchingSomething], exact: true, to: RemovingSomething, prepositions: ["off", "off_of", "from"]}
   # pulling something out of or off something is taking it away from there
   - {from: [PullingAnObject], exact: true, to: RemovingSomething, prepositions: ["out_of", "off", "off_of", "from"]}
-  # pushing something into something is putting it there ("push the stick into the mold")
+  # pushing something into something is putting it there ("push the stick into the mold"); so is
+  # tipping it into or onto something ("tip the sprouts into a bowl": 13 of 16 times in the dev golds)
   - {from: [PushingAnObject], exact: true, to: PuttingSomethingSomewhere, goal_prepositions: ["into"]}
+  - {from: [TiltingAnObject], exact: true, to: PuttingSomethingSomewhere, goal_prepositions: ["into", "onto"]}
   # handing someone food or drink is feeding them ("give your dog a treat")
   - {from: [HandingOver], exact: true, to: Feeding, object_is_a: [FoodOrDrinkOrIngredient]}
   # taking the pit or core out of a fruit is pitting or coring it
