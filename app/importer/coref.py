@@ -51,6 +51,7 @@ _CONTAINING = {"in", "into", "inside", "to"}     # "pour the oil into the pot", 
 _COVERING = {"over", "onto", "on"}              # "spread the butter over the corn": on it now
 _ABSTRACT = frozenset({"noun.act", "noun.cognition", "noun.communication", "noun.feeling", "noun.motive",
                        "noun.time", "noun.event", "noun.attribute", "noun.state", "noun.relation", "noun.process"})
+_UNTOUCHABLE = frozenset({"noun.attribute", "noun.quantity", "noun.phenomenon"})   # (a half or a drop acted on is a thing)
 _STUFF = ("FluidTangibleThing", "Granular")
 _REMOVING = frozenset({"off", "off_of", "from"})
 _REMOVED_STUFF = ("Dirtiness", "LayerOfSubstance", "Ice")   # stuff scraped or knocked off is gone
@@ -242,8 +243,11 @@ class Resolver:
         # the chunks in a pot, cover them")
         # (and a word named outside the commands is a thing only in its usual senses: "when the surface
         # has changed color, take it off the heat" is no color taken off)
+        # (nor is a landmark whose usual senses are a quality, an amount or a phenomenon: "take it off
+        # the heat", "lengths of dough", "a sweater of the right size")
         found = [c for c in found if all(
             self.lex.physical(o.noun.lemma) and not (c.role in _NAMED and self._abstract(o.noun.lemma, 3))
+            and not (c.role in _NAMED | {"landmark"} and self._abstract(o.noun.lemma, 2, _UNTOUCHABLE))
             or not self.lex.has_noun(o.noun.lemma)
             or c.role in ("object", "member") and not self._abstract(o.noun.lemma) for o in c.objs)]
         return sorted(found, key=lambda c: c.age)
@@ -335,10 +339,10 @@ class Resolver:
         food = next((s for s in self.lex.wn.synsets(obj.noun.lemma, "n") if s.lexname() == "noun.food"), None)
         return food is not None and any(h.name() == _SEASONING for h in food.closure(lambda s: s.hypernyms()))
 
-    def _abstract(self, lemma: str, usual: int = 2) -> bool:
+    def _abstract(self, lemma: str, usual: int = 2, kinds: frozenset[str] = _ABSTRACT) -> bool:
         """WordNet's first ``usual`` senses are acts, thoughts, times or states ("a decision", "a
         while"; "a color" in three: the shade of a lamp is a thing in its third)."""
-        return all(s.lexname() in _ABSTRACT for s in self.lex.wn.synsets(lemma, "n")[:usual])
+        return all(s.lexname() in kinds for s in self.lex.wn.synsets(lemma, "n")[:usual])
 
     def _kinds(self, lemma: str) -> tuple[tuple[str, ...], frozenset[str]]:
         """(ontology concepts, WordNet synsets with their hypernyms) of the word's usual physical

@@ -440,3 +440,10 @@ def test_a_word_named_outside_the_commands_is_a_thing_only_in_its_usual_senses(p
     before = parser.parse_step("Set the wok on a burner over high heat.")
     before = parser.parse_step("Tilt the wok and switch on the fan.", before.antecedent)
     assert _referent(parser, command, before.antecedent) in ([("wok", True)], [("fan", True)])
+
+
+def test_a_landmark_that_is_a_quality_or_a_phenomenon_is_no_referent(parser):
+    """"over low heat": heat is no thing a robot lets cool; the syrup stirred over it is."""
+    before = parser.parse_step("If a lump of toffee forms, stir the syrup over low heat until it melts again.")
+    assert _referent(parser, "Let it cool in the pan for 10 minutes and pour it into a clean jug.", before.antecedent,
+                     at=0) == [("syrup", True)]
