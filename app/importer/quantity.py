@@ -64,7 +64,7 @@ def unit_of(tok: Token) -> Unit | None:
             if unit.kind == "measured":
                 # "a sheet of foil", "two strips of tape" measure the stuff; "the strips of flesh" are
                 # the pieces themselves
-                counted = any(c.dep_ in ("det", "nummod") and (c.lower_ in ("a", "an") or c.like_num)
+                counted = any(c.dep_ in ("det", "nummod") and (c.lower_ in ("a", "an", "another") or c.like_num)
                               for c in tok.children)
                 return Unit(unit.name, "indefinite") if counted else None
             return unit

@@ -563,6 +563,7 @@ def test_a_preposition_repeated_for_a_second_landmark_is_one_phrase(parse, text,
 @pytest.mark.parametrize("text, expected", [
     ("Cover the tray with a sheet of foil.", ("cover", ("tray",), frozenset({("with", ("foil",))}))),
     ("Wrap the handle with two strips of tape.", ("wrap", ("handle",), frozenset({("with", ("tape",))}))),
+    ("Cover the dish tightly with another sheet of foil.", ("cover", ("dish",), frozenset({("with", ("foil",))}))),
     ("Cut off the strips of fat.", ("cut_off", ("strip",), frozenset())),     # the strips themselves
 ])
 def test_a_sheet_or_strip_of_stuff_behind_a_or_a_number_measures_the_stuff(parse, text, expected):
