@@ -177,6 +177,8 @@ class SemanticParser:
                      or c.dep_ in ("oprd", "acomp") and c.lower_ in S.PARTICLE_ADVERBS and S.after_verb_or_object(verb, c)
                      and self.lex.phrasal(f"{lemma}_{c.lower_}")]
         particles = [c for c in particles if hyphened is None or c.i != hyphened.i]
+        # ("stack the logs bark side up/prt": the way the side faces, no particle of the verb)
+        particles = [c for c in particles if not (c.i > 0 and S.facing(c.doc[c.i - 1]))]
         # "put the screen back/advmod<first first": a particle the parser hung on the adverb behind it
         particles += [g for c in verb.children if c.dep_ == "advmod" and c.lower_ not in S.PARTICLE_ADVERBS
                       for g in c.children if g.dep_ == "advmod" and g.i == c.i - 1 and g.lower_ in S.PARTICLE_ADVERBS

@@ -216,12 +216,24 @@ def dimension(tok: Token) -> bool:
     return k < len(tok.doc) and tok.doc[k].lower_ in _DIMENSIONS
 
 
+def facing(tok: Token) -> bool:
+    """ "bark side up", "skin side down": a side and the way it faces, which says how a thing lies."""
+    nxt = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    return tok.lower_ == "side" and nxt is not None and nxt.lower_ in ("up", "down")
+
+
 def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
     """The noun a direct object is about: "a nonstick/dobj frying pan/acl" (``noun_head``); "shake the
     bottle/nsubj head/VB,dobj down": a verb cannot be the object, the noun the parser made its
     subject right behind the command is; "wipe the counter/compound dry/dobj": an adjective heads no
     object, the noun before it does (complements.py keeps the state)."""
     nxt = dobj.doc[dobj.i + 1] if dobj.i + 1 < len(dobj.doc) else None
+    if facing(dobj):
+        # "stack the firewood/compound bark/compound side up": the firewood, lying bark side up
+        first = min((t for t in dobj.subtree if t.i < dobj.i - 1 and t.pos_ in ("NOUN", "PROPN")
+                     and t.dep_ == "compound"), key=lambda t: t.i, default=None)
+        if first is not None:
+            return first
     noun = noun_before_particle(dobj, lex)
     if noun is not None:
         return noun

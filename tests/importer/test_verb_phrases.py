@@ -221,3 +221,12 @@ def test_an_adverb_the_parser_made_the_head_of_the_object_says_how(parse):
     """"mix the tzatziki/compound well/NN": "well" is used far more as an adverb than as a noun."""
     (ins,) = parse("Mix the tzatziki well.")
     assert _core(ins) == ("mix", ("tzatziki",), frozenset())
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Stack the firewood bark side up under the roof.", ("stack", ("firewood",), frozenset({("under", ("roof",))}))),
+])
+def test_the_way_a_side_faces_says_how_the_thing_lies(parse, text, expected):
+    """"bark side up": neither the side nor the verb's particle; the thing acted on is the firewood."""
+    (ins,) = parse(text)
+    assert _core(ins) == expected
