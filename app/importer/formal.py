@@ -101,6 +101,8 @@ class FormalBuilder:
 _NOT_GOALS = frozenset({"source", "instrument", "time", "part"})
 _REMOVING = "RemovingSomething"
 _PUTTING = "PuttingSomethingSomewhere"
+_ADDING = "AddingSth"
+_TIPPING_IN = ("TiltingAnObject", "ThrowingAnObject")
 _MOVING_SOMETHING = ("PuttingSomethingSomewhere", "PullingAnObject", "Moving")
 LEFT_ALONE = "LeavingAsIs"
 
@@ -121,6 +123,9 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
             getattr(ontology.preposition(p.word), "kind", "goal") in ("goal", "destination") for p in ins.preps) \
             and concept in _MOVING_SOMETHING:       # (not "hang the rag out", a way of putting)
         concept = _REMOVING     # "slide the plant out", "pull the plug out": moved out of where it was
+    if ins.particle == "in" and concept in _TIPPING_IN and ontology.has_class(_ADDING) and not any(
+            p.word in ("in", "into", "to") for p in ins.preps):
+        concept = _ADDING       # "tip in the rice", "throw in the noodles": added to what is there
     objects = [o.noun.concept for o in ins.objects]
     objects += [noun_concept(a) for o in ins.objects for a in o.adjectives]
     objects += [p.noun.concept for o in ins.objects for q in o.preps if q.word == "of" for p in q.objects]

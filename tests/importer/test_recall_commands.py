@@ -87,7 +87,7 @@ def test_a_bare_verb_of_the_reader_s_own_body_is_no_command(importer, text):
 @pytest.mark.parametrize("text, action", [("Sleep.", "Sleeping"), ("Brush your teeth.", "TeethCleaning")])
 def test_a_body_verb_that_names_an_action_stays(importer, text, action):
     """WordNet files "sleep" and "brush" (the teeth) with the body verbs; the ontology has them."""
-    (ins,) = _commands(importer, text)
+    ins, *_ = _commands(importer, text)
     assert ins.action == action
 
 
@@ -440,7 +440,8 @@ def test_doing_again_a_verb_wordnet_lacks_has_the_verb_s_senses(importer, text, 
     ("Cut out the stem.", "RemovingSomething"),                 # cut_out.v.01: delete or remove
     ("Tip the cooked beans into a colander.", "PuttingSomethingSomewhere"),     # tipped into a place: put there
     ("Tip the bottle slightly.", "TiltingAnObject"),
+    ("Tip in the chopped tomatoes and stir well.", "AddingSth"),     # tipped in: added to what is there
 ])
 def test_household_verbs_map_to_actions(importer, text, action):
-    (ins,) = _commands(importer, text)
+    ins, *_ = _commands(importer, text)
     assert ins.action == action
