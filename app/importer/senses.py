@@ -463,7 +463,7 @@ def is_blind(gold_path: str) -> bool:
 def main(argv: list[str] | None = None) -> None:
     """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
     shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
-    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev32`` -- never from a blind set
+    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev34`` -- never from a blind set
     (``heldout2`` and later: refused, by the first line of the README beside the gold file)."""
     import sys
 
