@@ -57,7 +57,8 @@ _W_PREF = 1.5   # a misfit of the ontology's selectional preferences (the action
 _W_SEL = 1.0    # a noun sense that fits what the chosen verb sense usually acts on
 _W_MASS = 2.0   # a substance sense of a noun written in the plural
 _NOUN_ALPHA = 1.0   # pseudo-annotations of each household sense of a noun ...
-_GAMMA = 1.5        # ... reweighted by exp(_GAMMA * context fit)
+_GAMMA = 2.0        # ... reweighted by exp(_GAMMA * context fit) (1.5 until dev34: a neti pot tipped a
+                    # pot among plants into a cooking pot; 2.0 scores the same on all 35 dev sets)
 _QUALITY_ENDINGS = ("ness", "ity")
 _KIND = 0.5         # a sense whose nearest hypernym is a household thing counts half as one linked itself
 
