@@ -244,7 +244,7 @@ class SemanticParser:
                       if a.dep_ == "advmod" and a.lower_ in S.NEXT_HEADS and a.i > t.i
                       for p in a.children if p.dep_ == "prep" and p not in prep_toks]
         if not any(p.lower_ == "with" for p in prep_toks):
-            tool = S.tool_in_object_clause(dobjs, self.lex)
+            tool = S.tool_in_object_clause(dobjs, self.lex) or S.tool_closing_phrase(verb, dobjs, prep_toks, self.lex)
             prep_toks += [tool] if tool is not None else []
         if not particles:
             lemma = self._particle_on_object(lemma, dobjs, prep_toks)

@@ -877,6 +877,32 @@ def tool_in_object_clause(dobjs: list[Token], lex: Lexicon) -> Token | None:
     return None
 
 
+def tool_closing_phrase(verb: Token, dobjs: list[Token], preps: list[Token], lex: Lexicon) -> Token | None:
+    """"write the date on the battery with/prep<battery the marker", "pull out any scraps stuck under
+    the heads with/prep<stuck the pliers": a "with" of a made thing that closes the verb's phrase
+    but hangs on the object, on a landmark or on the object's participle is the action's tool."""
+    def phrase_of_verb(t: Token) -> bool:     # hung on the verb's object or phrases, in no clause of its own
+        while t.head.i != verb.i:
+            # (a participle only of the object: "a tray lined with a towel" says which tray)
+            if t.dep_ not in ("prep", "pobj", "conj", "acl") or t.head.i == t.i or t.dep_ == "acl" and (
+                    t.tag_ != "VBN" or t.head.dep_ != "dobj"):
+                return False
+            t = t.head
+        return t.dep_ in ("dobj", "prep") and (t.dep_ == "prep" and t in preps or any(t.i == d.i for d in dobjs))
+
+    # (not behind a verb that takes a thing somewhere: "put the bread in a bag with a zipper" says which bag)
+    placing = lex.takes_place(verb.lemma_.lower())
+    for w in (t for t in verb.subtree if t.dep_ == "prep" and t.lower_ == "with" and t.head.pos_ in ("NOUN", "PROPN", "VERB")
+              and t.head.i != verb.i and phrase_of_verb(t.head) and not (placing and t.head.dep_ == "pobj")):
+        pobj = next((g for g in w.children if g.dep_ == "pobj"), None)
+        end = w.right_edge.i + 1
+        closes = end >= len(verb.doc) or verb.doc[end].is_punct or verb.doc[end].pos_ == "CCONJ"
+        if pobj is not None and closes and lex.artifact(lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_)) \
+                and not lex.is_substance(pobj.lemma_.lower()) and not any(g.dep_ == "prep" for g in pobj.children):
+            return w
+    return None
+
+
 def goal_in_object_clause(verb: Token, dobjs: list[Token]) -> Token | None:
     """"Put any toys your child has outgrown in a box", "carry the cups that don't belong in the room
     back to the kitchen": the goal of a placing verb that the parser hung in a relative clause of its

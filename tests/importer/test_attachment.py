@@ -444,3 +444,11 @@ def test_a_place_the_parser_took_for_the_state_of_the_object_is_the_action_s(par
 ])
 def test_behind_a_verb_of_holding_by_names_the_part_held(parse, text, expected):
     assert _core(parse(text)[0]) == expected
+
+
+def test_a_tool_that_closes_the_phrase_but_hangs_on_the_object_s_participle_is_the_action_s(parse):
+    """"pull out any threads caught under the buttons with/prep<caught the tweezers": the tweezers pull."""
+    (ins,) = parse("Pull out any threads caught under the buttons with the tweezers.")
+    assert ins.verb.lemma == "pull_out" and ("with", ("tweezer",)) in _core(ins)[2]
+    (lined,) = parse("Set the loaves on a rack lined with a cloth.")      # which rack, no tool of setting
+    assert _core(lined) == ("set", ("loaf",), frozenset({("on", ("rack",))}))
