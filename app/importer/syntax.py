@@ -582,10 +582,12 @@ def main_after_subordinate(verb: Token) -> bool:
 def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""
-    end = subject.right_edge.i - (subject.right_edge.text == ",")    # (the comma may hang on the subject)
+    end = subject.right_edge.i - (subject.right_edge.text in (",", ":"))    # (the comma may hang on the subject)
     # (", then pour ...", "... in cuts, so wear gloves": "then" or "so" may stand between the comma and the verb)
     gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ in ("then", "so") else 2
     # (a subject whose subtree runs past the verb, in a broken parse, ends in no comma before it)
+    if subject.i < verb.i and end + 2 == verb.i and verb.doc[end + 1].text == ":" and subject.tag_ == "VB":
+        return True     # ("Backflush/VB,nsubj the filter: fill the syringe": a command and its steps, no subject)
     if not (subject.i < verb.i and end + gap == verb.i and verb.doc[end + 1].text == ","):
         return False
     # ("Tip in the lentils, the tomatoes/nsubj and the stock, bring ...": the rest of a list of things)

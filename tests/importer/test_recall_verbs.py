@@ -113,3 +113,10 @@ def test_an_opening_base_verb_tagged_present_that_the_parser_hung_below_a_statem
     found = [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects), i.negated) for i in parse(
         "always handle the glasses by the stems and the feet, never touch the bowls, the oils from your skin leave smudges like paint")]
     assert found == [("handle", ("glass",), False), ("touch", ("bowl",), True)]
+
+
+def test_a_command_the_parser_made_the_subject_of_the_steps_behind_its_colon_is_no_subject(parse):
+    """"Backwash/VB,nsubj the sand filter ...: open/ROOT the valve": the steps behind the colon are commands."""
+    found = [_core(i)[:2] for i in parse("1. Backwash the sand filter every few weeks: open the valve, "
+                                         "run the pump for two minutes and close the valve again.")]
+    assert found[:1] == [("open", ("valve",))] and ("close", ("valve",)) in found
