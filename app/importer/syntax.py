@@ -596,7 +596,10 @@ def comma_before(subject: Token, verb: Token) -> bool:
     # ("Every few minutes/nsubj, walk to one end": how often, no subject)
     every = any(c.dep_ == "det" and c.lower_ in ("every", "each") for c in subject.children) or (
         Q.unit_of(subject) is not None and Q.unit_of(subject).kind == "time")
-    return every or any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \
+    # ("first the dry clean, put/VBD the record on": no subject is parted from a verb spelled as its base form)
+    base = verb.tag_ == "VBD" and verb.lower_ == verb.lemma_.lower()
+    return every or base and subject.pos_ in ("NOUN", "PROPN") \
+        or any(t.lower_ in CONDITION_MARKS or t.tag_ == "WRB" for t in verb.sent[: subject.left_edge.i - verb.sent.start]) \
         or subject.left_edge.i > verb.sent.start and verb.doc[subject.left_edge.i - 1].text == "," \
         or subject.left_edge.i == verb.sent.start and any(c.dep_ == "prep" for c in subject.children)
 

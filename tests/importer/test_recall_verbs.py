@@ -120,3 +120,9 @@ def test_a_command_the_parser_made_the_subject_of_the_steps_behind_its_colon_is_
     found = [_core(i)[:2] for i in parse("1. Backwash the sand filter every few weeks: open the valve, "
                                          "run the pump for two minutes and close the valve again.")]
     assert found[:1] == [("open", ("valve",))] and ("close", ("valve",)) in found
+
+
+def test_a_noun_phrase_parted_by_a_comma_from_a_base_form_tagged_past_is_no_subject(parse):
+    """"first the quick rinse, put/VBD the plates ...": a heading of the step, then its commands."""
+    found = [_core(i)[:2] for i in parse("first the quick rinse, put the plates in the sink and run the tap over them")]
+    assert found == [("put", ("plate",)), ("run", ("tap",))]
