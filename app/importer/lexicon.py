@@ -467,6 +467,18 @@ class Lexicon:
         names = self.lexnames(lemma)
         return bool(names) and all(n in _MENTAL_NOUNS for n in names)
 
+    @staticmethod
+    def _held_by(landmark: Token) -> bool:
+        """The landmark of "by" is a part (with its article) of what a verb of holding
+        (``phrase_words.txt``: grips) holds: "handle the record/dobj by/prep<record the edges and the label"."""
+        listed = landmark
+        while listed.dep_ == "conj" and listed.head.i != listed.i:     # ("by the edges and the label")
+            listed = listed.head
+        verb = listed.head.head if listed.head.dep_ == "prep" else None
+        verb = verb.head if verb is not None and verb.dep_ == "dobj" else verb
+        return verb is not None and verb.pos_ == "VERB" and verb.lemma_.lower() in phrase_words()["grips"] \
+            and any(c.dep_ in ("det", "poss") for c in listed.children)
+
     def circumstantial(self, prep: str, landmark: Token) -> bool:
         """A prepositional phrase that is no post-condition: "to your taste", "keep in mind", "for
         each person", "at the earliest time" (manner, beneficiary, time)."""
@@ -522,13 +534,7 @@ class Lexicon:
             return True     # "pull it out with a gentle twist", "with a quick flick": a manner (not "a splash of milk")
         if prep == "by" and names[0] in ("noun.cognition", "noun.attribute"):
             return True     # "sort the toys by type", "by size", "by colour": how, not where
-        listed = landmark
-        while listed.dep_ == "conj" and listed.head.i != listed.i:     # ("by the edges and the label")
-            listed = listed.head
-        verb = listed.head.head if listed.head.dep_ == "prep" else None
-        verb = verb.head if verb is not None and verb.dep_ == "dobj" else verb     # ("handle the record/dobj by/prep<record")
-        if prep == "by" and verb is not None and verb.pos_ == "VERB" and verb.lemma_.lower() in phrase_words()["grips"] \
-                and any(c.dep_ in ("det", "poss") for c in listed.children):
+        if prep == "by" and self._held_by(landmark):
             return True     # "hold the glass by the edges", "hang it by its hem": the part held, no place
         if prep == "by" and self.by_body(landmark.lower_) and not any(c.dep_ in ("det", "poss", "amod") for c in landmark.children):
             return True     # "wash it by hand", "by eye": a bare body part behind "by" is the means

@@ -582,7 +582,7 @@ def main_after_subordinate(verb: Token) -> bool:
 def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""
-    end = subject.right_edge.i - (subject.right_edge.text in (",", ":"))    # (the comma may hang on the subject)
+    end = subject.right_edge.i - (subject.right_edge.text in (",", ":"))    # (the comma or colon may hang on the subject)
     # (", then pour ...", "... in cuts, so wear gloves": "then" or "so" may stand between the comma and the verb)
     gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ in ("then", "so") else 2
     # (a subject whose subtree runs past the verb, in a broken parse, ends in no comma before it)
@@ -893,7 +893,7 @@ def tool_closing_phrase(verb: Token, dobjs: list[Token], preps: list[Token], lex
                     t.tag_ != "VBN" or t.head.dep_ != "dobj"):
                 return False
             t = t.head
-        return t.dep_ in ("dobj", "prep") and (t.dep_ == "prep" and t in preps or any(t.i == d.i for d in dobjs))
+        return t.dep_ in ("dobj", "prep") and any(t.i == x.i for x in (preps if t.dep_ == "prep" else dobjs))
 
     # (not behind a verb that takes a thing somewhere: "put the bread in a bag with a zipper" says which bag)
     placing = lex.takes_place(verb.lemma_.lower())
