@@ -140,8 +140,14 @@ def clause_initial(tok: Token) -> bool:
 
 
 def elliptic_condition(p: Token) -> bool:
-    """ "When in doubt, throw it out": a prepositional phrase that is a shortened condition."""
-    return any(c.dep_ in ("advmod", "mark") and c.lower_ in CONDITION_MARKS and c.i < p.i for c in p.children)
+    """ "When in doubt, throw it out": a prepositional phrase that is a shortened condition (but
+    "wrap the floss once around each nail" says how often, unless a comma closes the phrase: "once
+    in the pan, stir it")."""
+    marks = [c for c in p.children if c.dep_ in ("advmod", "mark") and c.lower_ in CONDITION_MARKS and c.i < p.i]
+    if marks and all(m.lower_ == "once" for m in marks):
+        after = p.right_edge.i + 1
+        return p.i < p.head.i or after < len(p.doc) and p.doc[after].text == ","
+    return bool(marks)
 
 
 def noun_head(tok: Token, lex: Lexicon) -> Token:

@@ -975,3 +975,13 @@ def test_a_place_hung_on_the_state_a_thing_is_brought_to_is_the_action_s(parse):
     """"to a simmer in/prep<simmer a small saucepan": a state has no place; the saucepan is where it happens."""
     bring, _ = parse("Bring the milk, the sugar and the vanilla to a simmer in a small saucepan, then take the pan off the heat.")
     assert _core(bring)[2] == frozenset({("to", ("simmer",)), ("in", ("saucepan",))})
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Loop the twine once around the post and knot it.", {("around", ("post",))}),
+    ("Once in the jar, cover the jam with a lid.", {("with", ("lid",))}),
+])
+def test_once_before_a_phrase_says_how_often_unless_a_comma_makes_it_a_condition(parse, text, preps):
+    """"wind the cord once around the handle": one turn round it; "once in the jar, ..." is the condition."""
+    ins = parse(text)[0]
+    assert _core(ins)[2] == frozenset(preps)
