@@ -306,9 +306,10 @@ class SemanticParser:
             prep_toks += [c for t in S.of_chain(d) for c in t.children if c.dep_ == "prep" and c.lower_ == "with"]
             if self.lex.takes_place(b.lemma) and not any(p.lower_ in S.GOAL_PREPS for p in prep_toks):
                 # "keep a pack of fuses/pobj in/prep<fuses the glove compartment": where a verb that takes
-                # its thing to a place takes it, hung at the end of the "of" chain
+                # its thing to a place takes it, hung at the end of the "of" chain ("lay a ring of
+                # stones/pobj around/prep<stones the pit")
                 prep_toks += [c for t in S.of_chain(d)[-1:] for c in t.children if c.dep_ == "prep"
-                              and c.lower_ in S.GOAL_PREPS and c not in prep_toks]
+                              and c.lower_ in S.GOAL_PREPS | {"around", "over", "under", "beside", "behind", "between"} and c not in prep_toks]
         for prt, ground in landed:
             objs = [o for t in S.coordinated(ground) for o, _ in self.objects.build_all(t, b, ante)]
             # (a path is no post-condition of moving a thing: "run your hand down/prt each leg")

@@ -985,3 +985,13 @@ def test_once_before_a_phrase_says_how_often_unless_a_comma_makes_it_a_condition
     """"wind the cord once around the handle": one turn round it; "once in the jar, ..." is the condition."""
     ins = parse(text)[0]
     assert _core(ins)[2] == frozenset(preps)
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Lay a ring of stones around the fire pit.", {("around", ("fire_pit",))}),
+    ("Set the corner of a towel between the pots.", {("between", ("pot",))}),
+])
+def test_a_place_around_or_between_hung_at_the_end_of_the_object_s_of_chain_is_where_it_goes(parse, text, preps):
+    """"lay a ring of stones/pobj around/prep<stones the pit": the ring goes around the pit."""
+    ins = parse(text)[0]
+    assert _core(ins)[2] == frozenset(preps)
