@@ -97,7 +97,10 @@ class ObjectBuilder:
             if head is None:
                 return None, set()
             return self.build(head, ante, depth + 1)
-        if not self.lex.has_noun(tok.lemma_.lower()) and not self.lex.has_noun(tok.lower_):   # "cleaner": lemma "clean"
+        # ("cleaner": lemma "clean"; but a word WordNet lacks that is built as a noun heads its phrase:
+        # "a heat protectant")
+        if not self.lex.has_noun(tok.lemma_.lower()) and not self.lex.has_noun(tok.lower_) \
+                and not (tok.tag_ in ("NN", "NNS") and tok.lower_.rstrip("s").endswith(_NOUN_ENDINGS)):
             head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
             if head is not None:
                 return self.build(head, ante, depth + 1)
@@ -180,6 +183,9 @@ class ObjectBuilder:
     def mentioned(self, tokens) -> Obj | None:
         """The last thing named among ``tokens`` ("When the grill is hot, lay the fillets on it")."""
         return next((obj for _, obj in self.named(tokens)), None)
+
+
+_NOUN_ENDINGS = ("ant", "ent", "ist", "ion", "ness", "ment", "ity", "izer", "iser")
 
 
 def _part_of_pronoun(tok: Token) -> Token | None:

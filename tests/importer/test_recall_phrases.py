@@ -995,3 +995,9 @@ def test_a_place_around_or_between_hung_at_the_end_of_the_object_s_of_chain_is_w
     """"lay a ring of stones/pobj around/prep<stones the pit": the ring goes around the pit."""
     ins = parse(text)[0]
     assert _core(ins)[2] == frozenset(preps)
+
+
+def test_a_noun_wordnet_lacks_still_heads_its_phrase_when_it_is_built_as_a_noun(parse):
+    """"a fabric protectant": WordNet has no protectant, but the phrase names one, not the fabric."""
+    (ins,) = parse("Spray a fabric protectant over the cushions.")
+    assert _core(ins) == ("spray", ("protectant",), frozenset({("over", ("cushion",))}))
