@@ -291,6 +291,16 @@ class SemanticParser:
                     b.quantity_tokens |= qtoks
                     if obj.quantity is not None:
                         b.quantities.append(obj.quantity)
+                    # "1/2 cup of dark rum/pobj, brandy/conj or bourbon": each stuff of the amount is added
+                    if tok.i in qtoks and not obj.coref:
+                        stuff = S.contained(tok, self.lex)
+                        listed = {t.i for t in S.coordinated(d, b.skip)}
+                        for extra in S.coordinated(stuff, b.skip)[1:] if stuff.i != tok.i else ():
+                            if extra.i in listed:
+                                continue    # (the list the parser hung on the stuff is built with the object's)
+                            more, _ = self.objects.build(extra, ante)
+                            if more is not None:
+                                b.objects.append(more)
             b.last_arg = (d.i, b.objects)
             # "half of the batter into the pan", "a box of baking soda at the back": measured or
             # contained stuff has no place (nor partner: "2 cups of soda with water") of its own

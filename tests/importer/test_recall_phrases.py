@@ -1001,3 +1001,13 @@ def test_a_noun_wordnet_lacks_still_heads_its_phrase_when_it_is_built_as_a_noun(
     """"a fabric protectant": WordNet has no protectant, but the phrase names one, not the fabric."""
     (ins,) = parse("Spray a fabric protectant over the cushions.")
     assert _core(ins) == ("spray", ("protectant",), frozenset({("over", ("cushion",))}))
+
+
+@pytest.mark.parametrize("text, objects", [
+    ("Pour 2 cups (480 ml) of chicken stock, white wine or water into the pot.", ("chicken_stock", "white_wine", "water")),
+    ("Add a teaspoon of salt and the pepper to the pot.", ("salt", "pepper")),
+])
+def test_every_stuff_listed_behind_one_amount_is_acted_on_once(parse, text, objects):
+    """"2 cups of stock/pobj, wine/conj or water": the amount is of any of them, and each is poured."""
+    ins = parse(text)[0]
+    assert sorted(_core(ins)[1]) == sorted(objects)
