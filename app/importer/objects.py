@@ -163,7 +163,9 @@ class ObjectBuilder:
         if part is not None and self.lex.quantifier_head(tok):
             # "scoop most of it into a can": a part of what the pronoun names, scored as the pronoun is
             return [(replace(o, coref=True, quantity=None, group=(), mentions=()), set()) for o in self.coref.resolve(part, b, ante)]
-        if place and self.lex.is_container(tok.lemma_.lower()) and Q.unit_of(tok) is not None:
+        # ("into 3/4 cup of warm water": a number makes the cup a measure, and the water the place)
+        if place and self.lex.is_container(tok.lemma_.lower()) and Q.unit_of(tok) is not None \
+                and Q.count_of(tok, allow_article=False) is None:
             return [(Obj(Word(self.lex.noun_lemma(tok.lemma_.lower(), tok.lower_), "NOUN")), set())]
         obj, qtoks = self.build(tok, b.prior or ante)   # "the bottom of it": the previous instruction's object
         return [] if obj is None else [(obj, qtoks)]

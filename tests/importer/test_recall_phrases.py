@@ -1011,3 +1011,13 @@ def test_every_stuff_listed_behind_one_amount_is_acted_on_once(parse, text, obje
     """"2 cups of stock/pobj, wine/conj or water": the amount is of any of them, and each is poured."""
     ins = parse(text)[0]
     assert sorted(_core(ins)[1]) == sorted(objects)
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Whisk the honey into 2 cups of hot water.", {("into", ("water",))}),
+    ("Pour the coffee into a mug of hot milk.", {("into", ("mug",))}),
+])
+def test_a_numbered_measure_is_no_container_the_stuff_it_measures_is_the_place(parse, text, preps):
+    """"into 2 cups of water": the water the honey goes into; "into a mug of milk" is the mug."""
+    ins = parse(text)[0]
+    assert _core(ins)[2] == frozenset(preps)
