@@ -644,6 +644,8 @@ class SemanticParser:
             return True     # "slide out the crumb tray at the bottom": where it is, so which tray
         if self.lex.takes_place(b.lemma):
             return False
+        if p.lower_ == "on" and b.lemma in phrase_words()["checks"]:
+            return True     # "check the date on the carton": which date (but "read the value on the display")
         if p.lower_ == "with":
             return self.lex.chooses(b.lemma)
         pobj = next((c for c in p.children if c.dep_ == "pobj"), None)

@@ -1021,3 +1021,14 @@ def test_a_numbered_measure_is_no_container_the_stuff_it_measures_is_the_place(p
     """"into 2 cups of water": the water the honey goes into; "into a mug of milk" is the mug."""
     ins = parse(text)[0]
     assert _core(ins)[2] == frozenset(preps)
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Inspect the seal on the lid.", frozenset()),
+    ("Check the batteries on the shelf.", frozenset()),
+    ("Read the temperature on the gauge.", frozenset({("on", ("gauge",))})),
+])
+def test_on_behind_the_object_of_a_check_says_which_thing_is_checked(parse, text, preps):
+    """"check the date on the carton": which date; what is read "on the display" is read there."""
+    ins = parse(text)[0]
+    assert _core(ins)[2] == preps
