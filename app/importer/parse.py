@@ -431,6 +431,9 @@ class SemanticParser:
         if dobjs and misread:
             dobjs += misread
             prep_toks += [p for c in misread for p in c.children if p.dep_ == "prep"]
+        if not dobjs and len(misread) == 1 and misread[0].dep_ == "ccomp":
+            dobjs = misread     # "tear the basil leaves/VBZ/ccomp over the top"
+            prep_toks += [p for p in misread[0].children if p.dep_ == "prep"]
         if not dobjs and has_particle:     # "rinse off/prt the plates/pobj": the parser hung the object on the particle
             dobjs = [g for c in verb.children if c.dep_ == "prt" for g in c.children if g.dep_ == "pobj"]
         if not dobjs and not has_particle:

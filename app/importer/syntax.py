@@ -855,12 +855,19 @@ def example_places(verb: Token) -> set[int]:
 
 def plural_taken_for_verb(tok: Token, lex) -> bool:
     """"Put the fruit and 8 fresh mint/nsubj leaves/VBZ/conj into a pitcher": a plural noun behind
-    "and" that the parser made a verb with the noun before it as its subject."""
-    if tok.dep_ != "conj" or tok.tag_ != "VBZ" or not lex.has_noun(tok.lower_) or lex.wn.morphy(tok.lower_, "n") == tok.lower_:
+    "and" that the parser made a verb with the noun before it as its subject (or a clause right
+    behind a command: "tear the basil/nsubj leaves/VBZ/ccomp over the top")."""
+    if tok.dep_ not in ("conj", "ccomp") or tok.tag_ != "VBZ" or not lex.has_noun(tok.lower_) \
+            or lex.wn.morphy(tok.lower_, "n") == tok.lower_:
         return False
     subject = next((c for c in tok.children if c.dep_ == "nsubj"), None)
-    return subject is not None and subject.pos_ == "NOUN" and subject.i == tok.i - 1 \
-        and tok.doc[subject.left_edge.i - 1].pos_ == "CCONJ" and not any(c.dep_ == "dobj" for c in tok.children)
+    if subject is None or subject.pos_ != "NOUN" or subject.i != tok.i - 1 or any(c.dep_ == "dobj" for c in tok.children):
+        return False
+    if tok.dep_ == "ccomp":
+        return tok.head.tag_ == "VB" and subject.left_edge.i in (tok.head.i + 1, tok.head.i + 2) \
+            and all(t.dep_ in ("det", "amod", "compound", "nummod", "poss") for t in tok.doc[tok.head.i + 1:subject.i]) \
+            and not any(c.dep_ in ("aux", "mark", "neg") for c in tok.children)
+    return tok.doc[subject.left_edge.i - 1].pos_ == "CCONJ"
 
 
 

@@ -1032,3 +1032,11 @@ def test_on_behind_the_object_of_a_check_says_which_thing_is_checked(parse, text
     """"check the date on the carton": which date; what is read "on the display" is read there."""
     ins = parse(text)[0]
     assert _core(ins)[2] == preps
+
+
+def test_a_plural_the_parser_made_the_verb_of_a_clause_behind_the_command_is_its_object(parse):
+    """"tear the basil/nsubj leaves/VBZ/ccomp over the soup": the leaves are torn over it."""
+    (alone,) = parse("Tear the basil leaves over the top.")
+    _, tear = parse("Take the pot off the heat and tear the basil leaves over the soup.")
+    assert (_core(alone), _core(tear)) == (("tear", ("leaf",), frozenset({("over", ("top",))})),
+                                           ("tear", ("leaf",), frozenset({("over", ("soup",))})))
