@@ -438,6 +438,8 @@ class SemanticParser:
             dobjs = [g for c in verb.children if c.dep_ == "prt" for g in c.children if g.dep_ == "pobj"]
         if not dobjs and not has_particle:
             for p in prep_toks:
+                if S.prep_parts(p, self.lex)[0] != p.lower_:
+                    continue    # "rest your hand on top of the head": a complex preposition is no particle
                 phrasal = f"{lemma}_{p.lower_}"
                 pobjs = [c for c in p.children if c.dep_ == "pobj"]
                 measured = any(Q.unit_of(c) or Q.glued(c) for c in pobjs)

@@ -438,9 +438,10 @@ class SenseDisambiguator:
             return True     # "check if the potatoes are done": what is checked is the clause
         if lexname == "verb.body" and not mapped:
             return False    # the reader's own body ("relax", "sit back", "stretch your legs"): advice, no robot action
-        if ins.verb.lemma in phrase_words()["reader_body"] and ins.objects and all(
+        if ins.verb.lemma in phrase_words()["reader_body"] and ins.objects and not ins.preps and all(
                 [s.lexname() for s in self.wn.synsets(o.noun.lemma, "n")[:1]] == ["noun.body"] for o in ins.objects):
-            return False    # "stretch your legs", whatever sense of "stretch" the annotations favour
+            return False    # "stretch your legs", whatever sense of "stretch" the annotations favour (a
+            #                 hand rested on a thing is placed: "rest your hand on top of the lid")
         if bare and lexname == "verb.cognition":
             # ("lift the lid and check", "then check for doneness": a check the robot can make;
             # "remember", "reflect" are the reader's)

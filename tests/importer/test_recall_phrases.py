@@ -1040,3 +1040,15 @@ def test_a_plural_the_parser_made_the_verb_of_a_clause_behind_the_command_is_its
     _, tear = parse("Take the pot off the heat and tear the basil leaves over the soup.")
     assert (_core(alone), _core(tear)) == (("tear", ("leaf",), frozenset({("over", ("top",))})),
                                            ("tear", ("leaf",), frozenset({("over", ("soup",))})))
+
+
+def test_a_body_part_rested_on_a_place_is_placed_there_and_on_top_of_is_no_particle():
+    """"rest your hand on top of the lid" places the hand ("relax your shoulders" stays advice);
+    "on" of "on top of" makes no "rest_on"."""
+    from app.importer.service import StepText, get_importer
+
+    rest, relax = get_importer().import_steps("hands", [StepText("Rest your hand on top of the lid."),
+                                                        StepText("Relax your shoulders.")],
+                                              require_instructions=False).steps
+    assert [_core(i) for i in rest.instructions] == [("rest", ("hand",), frozenset({("on_top_of", ("lid",))}))]
+    assert relax.instructions == ()
