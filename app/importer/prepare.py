@@ -107,6 +107,9 @@ def _lowercase_initial_verbs(lex: Lexicon, doc: Doc) -> str:
         first = next((t for t in sent if t.is_alpha), None)
         if first is None or first.pos_ in ("VERB", "AUX") or first.text == first.lower_:
             continue
+        if first.dep_ in ("compound", "amod") and first.head.dep_ == "nsubj" and first.head.i > first.i \
+                and first.head.head.dep_ == "ROOT" and first.head.head.tag_ in ("VBZ", "VBP") and lex.mostly_noun(first.lower_):
+            continue    # "Tissue paper flowers/nsubj cost/VBP little": a noun of the subject of a statement
         if lex.is_base_verb(first.lower_):
             low = first.lower_ if first.is_upper else first.text[0].lower() + first.text[1:]
             chars[first.idx:first.idx + len(first.text)] = list(low)

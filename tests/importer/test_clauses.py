@@ -419,3 +419,13 @@ def test_a_negated_command_hung_below_the_statement_behind_it_is_a_command(parse
     """"Don't overfill/advcl it: a thin layer ... is/ROOT easier ...": the statement is the root."""
     (ins,) = parse("Don't overfill it: a thin layer of glue is much easier to spread than a thick one.")
     assert _core(ins)[0] == "overfill" and ins.negated
+
+
+def test_a_noun_opening_the_subject_of_a_statement_is_not_lowercased_into_a_command():
+    """"Tissue paper flowers/nsubj cost/VBP next to nothing": read as a verb, "tissue" would weave
+    the flowers; the tagger had it right, and the statement gives no command."""
+    from app.importer.service import StepText, get_importer
+
+    (step,) = get_importer().import_steps("flowers", [StepText(
+        "Tissue paper flowers cost next to nothing and brighten any party table.")], require_instructions=False).steps
+    assert step.instructions == ()
