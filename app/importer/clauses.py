@@ -52,7 +52,7 @@ _LEADING_PREPS = frozenset({"for", "after", "before", "during", "in", "on", "at"
                             "within", "over", "under"})
 
 
-def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> StepParse:
+def read_step(parser: SemanticParser, text: str, antecedent: Obj | None, title: bool = False) -> StepParse:
     from app.importer.parse import StepParse
 
     text = _plain_letters(text[:MAX_STEP_CHARS])    # a "step" longer than this is page text, not a command
@@ -71,8 +71,10 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None) -> Step
     built: list[_Instr] = []
     ante = antecedent
     doc = prepare_doc(parser.nlp, parser.lex, main)
-    if _advice_label(doc):
-        return StepParse((), antecedent)    # "Tip: use a timer", "Ingredients: flour, eggs, milk"
+    if _advice_label(doc) or not title and _title_line(main):
+        # "Tip: use a timer", "Ingredients: flour, eggs, milk"; "Sheet Pan Nachos": a title among the
+        # steps (the how-to's own title is read for the task it names: "Set a Table")
+        return StepParse((), antecedent)
     label = heading_label(doc, parser.lex)
     if label is None:
         label = list_number(main, parser.lex)
@@ -623,6 +625,19 @@ def _advice_label(doc: Doc) -> bool:
         return True
     colon = next((t for t in doc[:3] if t.text == ":"), None)
     return colon is not None and colon.i > 0 and all(t.lower_ in _line_labels() for t in doc[:colon.i] if not t.is_space)
+
+
+_MINOR_WORDS = frozenset({"a", "an", "the", "of", "and", "or", "to", "in", "on", "with", "for", "from", "at", "by",
+                          "your", "my", "our"})
+
+
+def _title_line(text: str) -> bool:
+    """A line of two to eight words in title case (or capitals) with no punctuation is a title or a
+    heading ("Sheet Pan Nachos", "CARE AND CLEANING OF YOUR CHANDELIER"): every such line of the
+    development golds gives no command."""
+    words = text.split()
+    return 2 <= len(words) <= 8 and all(w.isalpha() and (w[0].isupper() or w.lower() in _MINOR_WORDS)
+                                        for w in (w.replace("'", "").replace("-", "") for w in words))
 
 
 _LIST_NUMBER = re.compile(r"\s*\d{1,2}[.)]\s+(?=([A-Za-z]+))")

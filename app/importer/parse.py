@@ -113,11 +113,12 @@ class SemanticParser:
 
     # --- public ---------------------------------------------------------------------------
 
-    def parse_step(self, text: str, antecedent: Obj | None = None) -> StepParse:
-        """The instructions of one step's text and what "it" in the next step refers to."""
+    def parse_step(self, text: str, antecedent: Obj | None = None, title: bool = False) -> StepParse:
+        """The instructions of one step's text (or of the how-to's title) and what "it" in the next
+        step refers to."""
         from app.importer.clauses import read_step
 
-        return read_step(self, text, antecedent)
+        return read_step(self, text, antecedent, title=title)
 
     # --- sentences --------------------------------------------------------------------------
 

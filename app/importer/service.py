@@ -55,10 +55,10 @@ class Importer:
         self.parser.lex.apart = lambda lemma, separated=True: self.senses.counts.phrasal_apart(lemma, separated)
         self.parser.lex.joined = lambda lemma: self.senses.counts.phrasal_joined(lemma)
 
-    def instructions(self, text: str, ante: Obj | None = None) -> tuple[tuple[Instr, ...], Obj | None]:
-        """The commands of one step's text with senses and (refined) action concepts, and what a
-        pronoun in the next step refers to."""
-        parsed = self.parser.parse_step(text, ante)
+    def instructions(self, text: str, ante: Obj | None = None, title: bool = False) -> tuple[tuple[Instr, ...], Obj | None]:
+        """The commands of one step's text (or, with ``title``, of the how-to's title) with senses
+        and (refined) action concepts, and what a pronoun in the next step refers to."""
+        parsed = self.parser.parse_step(text, ante, title=title)
         annotated = [self.senses.annotate(i) for i in parsed.instructions]
         kept = tuple(replace(i, action=self._action(i)) for i in annotated if self.senses.is_command(i))
         return kept, parsed.antecedent
@@ -94,7 +94,7 @@ class Importer:
                      *, require_instructions: bool = True) -> FormalHowTo:
         builder = FormalBuilder(self.ontology)
         self.senses.begin_howto([title, *(s.text for s in steps)])   # context for noun senses
-        title_instr, title_ante = self.instructions(_title_command(title), None)
+        title_instr, title_ante = self.instructions(_title_command(title), None, title=True)
         task, task_args = task_of(list(title_instr), builder)
         imported, actions, failures = [], [], []
         # (what a title makes does not exist before the last steps: "Make a Paper Snowflake", "fold it")

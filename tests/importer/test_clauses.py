@@ -429,3 +429,14 @@ def test_a_noun_opening_the_subject_of_a_statement_is_not_lowercased_into_a_comm
     (step,) = get_importer().import_steps("flowers", [StepText(
         "Tissue paper flowers cost next to nothing and brighten any party table.")], require_instructions=False).steps
     assert step.instructions == ()
+
+
+def test_a_title_case_line_without_punctuation_is_a_title_but_a_sentence_in_title_case_commands():
+    """"Sheet Pan Chicken" names the dish ("sheet" is a verb too); with its period, "Place The
+    Cups On The Tray." is a command however it is capitalized."""
+    from app.importer.service import StepText, get_importer
+
+    title, step = get_importer().import_steps("bread", [StepText("Sheet Pan Chicken"),
+                                                        StepText("Place The Cups On The Tray.")],
+                                              require_instructions=False).steps
+    assert title.instructions == () and [i.verb.lemma for i in step.instructions] == ["place"]
