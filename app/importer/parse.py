@@ -403,7 +403,10 @@ class SemanticParser:
         dobjs = [d for d in dobjs if not (d.lower_ in S.POSITIONS and any(e.i == d.i + 1 for e in dobjs))]
         if dobjs:   # "wipe the counter and the wall/conj<wipe behind the stove": a later item of the object list
             # ("whisk the flour, baking powder/advcl, salt and sugar": a compound the tagger took for a clause)
-            first_prep = min((p.i for p in prep_toks if p.i > dobjs[0].i), default=len(verb.doc))
+            # (not behind a later verb of the sentence: "reheat it and don't boil/conj it, or the color fades/NNS/conj")
+            first_prep = min([p.i for p in prep_toks if p.i > dobjs[0].i]
+                             + [c.i for c in verb.children if c.dep_ == "conj" and c.pos_ == "VERB" and c.i > dobjs[0].i],
+                             default=len(verb.doc))
             dobjs += [c for c in verb.children if (c.dep_ == "conj" or c.dep_ in ("advcl", "xcomp") and c.i > 0
                                                    and c.doc[c.i - 1].text == ",") and c.pos_ in ("NOUN", "PROPN")
                       and dobjs[0].i < c.i < first_prep and c not in dobjs]
@@ -561,7 +564,8 @@ class SemanticParser:
                     obj, _ = self.objects.build(tok, ante)
                     if obj is not None:
                         b.last_arg[1].append(obj)
-            if c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") and b.last_arg is not None and c.i > b.object_end:
+            if c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") and b.last_arg is not None and c.i > b.object_end \
+                    and not any(v.dep_ == "conj" and v.pos_ == "VERB" and b.object_end < v.i < c.i for v in verb.children):
                 for tok in S.coordinated(c, b.skip):
                     obj, _ = self.objects.build(tok, ante)
                     if obj is not None:
