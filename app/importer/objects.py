@@ -102,6 +102,8 @@ class ObjectBuilder:
         if not self.lex.has_noun(tok.lemma_.lower()) and not self.lex.has_noun(tok.lower_) \
                 and not (tok.tag_ in ("NN", "NNS") and tok.lower_.rstrip("s").endswith(_NOUN_ENDINGS)):
             head = next((c for c in tok.children if c.dep_ == "compound" and c.pos_ in ("NOUN", "PROPN")), None)
+            if head is not None and tok.tag_ == "NNS" and tok.lower_.endswith("s") and self.lex.wn.morphy(tok.lower_, "v"):
+                return None, set()  # "or the meat/compound toughens/NNS": a clause, the verb no noun
             if head is not None:
                 return self.build(head, ante, depth + 1)
         unit, glued = Q.unit_of(tok), Q.glued(tok)

@@ -1058,8 +1058,10 @@ def test_a_body_part_rested_on_a_place_is_placed_there_and_on_top_of_is_no_parti
     ("Put the cake on a tray and bake it for 20 minutes, until the top puffs slightly and the middle feels soft.",
      [("put", ("cake",)), ("bake", ("cake",))]),
     ("Warm the stew gently and don't boil it, or the color fades.", [("warm", ("stew",)), ("boil", ("stew",))]),
+    ("Warm the stew gently and don't boil it, or the meat toughens.", [("warm", ("stew",)), ("boil", ("stew",))]),
 ])
 def test_a_clause_of_its_own_behind_the_object_list_adds_no_object(parse, text, objects):
     """"and the middle feels/VBZ soft": a verb with its predicate, no plural "feels"; "or the color
-    fades/NNS/conj" behind a later verb is no item of the first verb's list."""
+    fades/NNS/conj" behind a later verb is no item of the first verb's list, nor is "the meat/compound
+    toughens/NNS", a verb WordNet has no noun for."""
     assert [(i.verb.lemma, _core(i)[1]) for i in parse(text)] == objects
