@@ -1065,3 +1065,9 @@ def test_a_clause_of_its_own_behind_the_object_list_adds_no_object(parse, text, 
     fades/NNS/conj" behind a later verb is no item of the first verb's list, nor is "the meat/compound
     toughens/NNS", a verb WordNet has no noun for."""
     assert [(i.verb.lemma, _core(i)[1]) for i in parse(text)] == objects
+
+
+def test_a_grind_or_a_sprinkling_of_a_stuff_is_the_stuff_with_no_amount(parse):
+    """"a good grind of pepper": the pepper is stirred in; a grind is no measure the gold records."""
+    (ins,) = parse("Stir in a pinch of sugar and a grind of black pepper.")
+    assert _core(ins)[1] == ("sugar", "black_pepper") and all(q.unit != "grind" for q in ins.quantities)
