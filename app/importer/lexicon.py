@@ -17,6 +17,11 @@ _DATA = Path(__file__).with_name("data")
 # lexicographer files of things a robot can touch (compounds must name one of these)
 PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.object", "noun.plant",
                       "noun.animal", "noun.body"})
+# the first senses of two-noun compounds the golds write joined, whatever the sense ("price tag", "weather
+# forecast", "compost heap" (a group), "bubble bath" (an act), "cotton ball" (WordNet: a disease of
+# cranberries), "body temperature")
+_NAMED_KINDS = frozenset({"noun.communication", "noun.substance", "noun.food", "noun.group", "noun.act",
+                          "noun.state", "noun.attribute"})
 _MENTAL_NOUNS = frozenset({"noun.cognition", "noun.feeling", "noun.motive", "noun.communication"})
 _PLACELESS_VERBS = frozenset({"verb.change", "verb.cognition", "verb.perception", "verb.consumption",
                               "verb.social", "verb.communication", "verb.emotion", "verb.competition"})
@@ -368,10 +373,11 @@ class Lexicon:
         return any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
 
     def named_compound(self, lemma: str) -> bool:
-        """A compound of two nouns that WordNet has, first as a thing or a record ("price tag",
-        "weather forecast"), not as a measure or a state ("water level")."""
+        """A compound of two nouns that WordNet has, first in a sense the golds write joined
+        (``_NAMED_KINDS``: "price tag", "compost heap", "body temperature"; a physical thing is
+        ``physical_compound``'s)."""
         senses = self.wn.synsets(lemma, "n") if "_" in lemma else []
-        return bool(senses) and senses[0].lexname() in ("noun.communication", "noun.substance", "noun.food")
+        return bool(senses) and senses[0].lexname() in _NAMED_KINDS
 
     def _physical_compound(self, lemma: str) -> bool:
         return "_" in lemma and any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))

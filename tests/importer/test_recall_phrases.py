@@ -1071,3 +1071,14 @@ def test_a_grind_or_a_sprinkling_of_a_stuff_is_the_stuff_with_no_amount(parse):
     """"a good grind of pepper": the pepper is stirred in; a grind is no measure the gold records."""
     (ins,) = parse("Stir in a pinch of sugar and a grind of black pepper.")
     assert _core(ins)[1] == ("sugar", "black_pepper") and all(q.unit != "grind" for q in ins.quantities)
+
+
+@pytest.mark.parametrize("text, landmark", [
+    ("Throw the peels on the compost heap.", "compost_heap"),
+    ("Warm the milk to body temperature.", "body_temperature"),
+])
+def test_a_two_noun_compound_wordnet_has_is_one_word_whatever_its_sense(parse, text, landmark):
+    """GOLD_FORMAT: the WordNet compound where one exists -- a compost heap is a group in WordNet, a
+    body temperature an attribute, and each is one landmark."""
+    (ins,) = parse(text)
+    assert [o.noun.lemma for p in ins.preps for o in p.objects] == [landmark]
