@@ -129,8 +129,9 @@ class SenseDisambiguator:
         homes = [name for name in cands if household[name]]
         fits = self.context.fits(lemma, homes, local) if len(homes) >= 2 else {}
         row = self.counts.noun.get(lemma, {})
-        weights = {n: (row.get(n, 0) + _NOUN_ALPHA * household[n]) * math.exp(_GAMMA * fits.get(n, 0.0))
-                   for n in cands}
+        # (no context makes a mass of a plural: "dry the glasses with a towel" are no glass panes)
+        weights = {n: (row.get(n, 0) + _NOUN_ALPHA * household[n]) * math.exp(_GAMMA * (
+            0.0 if plural and self.wn.synset(n).lexname() == "noun.substance" else fits.get(n, 0.0))) for n in cands}
         total = sum(weights.values())
         learned = {n: w / total if total else 0.0 for n, w in weights.items()}
         scored = []
@@ -465,7 +466,7 @@ def is_blind(gold_path: str) -> bool:
 def main(argv: list[str] | None = None) -> None:
     """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
     shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
-    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev34`` -- never from a blind set
+    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev36`` -- never from a blind set
     (``heldout2`` and later: refused, by the first line of the README beside the gold file)."""
     import sys
 

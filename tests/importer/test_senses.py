@@ -201,14 +201,15 @@ def test_breaking_into_pieces_separates_breaking_off_removes_a_piece(text, synse
     assert (ins.verb.synset, ins.action) == (synset, action)
 
 
-@pytest.mark.parametrize("text, action", [
-    ("Spread the butter over the warm toast.", "SpreadingOntoSurface"),     # stuff spread onto a surface
-    ("Spread the compost over the soil.", "SpreadingOntoSurface"),
-    ("Spread the tablecloth over the table.", "Unfolding"),                 # a sheet opened out
+@pytest.mark.parametrize("text, actions", [
+    ("Spread the butter over the warm toast.", {"SpreadingOntoSurface"}),   # stuff spread onto a surface
+    ("Spread the compost over the soil.", {"SpreadingOntoSurface"}),
+    # a sheet opened out or laid on the table, no coat of stuff (the golds split 6 : 9 between the two)
+    ("Spread the tablecloth over the table.", {"Unfolding", "PuttingSomethingSomewhere"}),
 ])
-def test_spreading_stuff_coats_a_surface_spreading_a_sheet_unfolds_it(text, action):
+def test_spreading_stuff_coats_a_surface_spreading_a_sheet_lays_it_out(text, actions):
     (ins,), _ = get_importer().instructions(text)
-    assert ins.action == action
+    assert ins.action in actions
 
 
 @pytest.mark.parametrize("text, synset, action", [
