@@ -36,12 +36,15 @@ class VerbFinder:
         first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")
                       or self.lex.verb_taken_for_adverb(t)), None)
         if first is not None and first.pos_ == "AUX" and first.lower_ == "do" and first.dep_ == "aux" \
-                and first.head.tag_ == "VB" and first.head.dep_ in ("advcl", "ccomp") and first.head.head.dep_ == "ROOT" \
+                and (first.head.tag_ == "VB" or self.lex.is_base_verb(first.head.lower_)) \
+                and first.head.dep_ in ("advcl", "ccomp", "dep") and first.head.head.dep_ == "ROOT" \
                 and first.head.i < first.head.head.i and any(c.dep_ == "neg" for c in first.head.children):
             # "Don't overfill/advcl it: a thin row ... is/ROOT easier", "dont put/ccomp them in the dryer
-            # ..., the heat sets/ROOT ...": a negated command the parser hung below the statement after it
-            return first.head, None, False
-        if first is not None and first.dep_ == "mark" and first.head.dep_ == "advcl":
+            # ..., the heat sets/ROOT ...", "Don't tug/NN/dep hard: tissue tears/ROOT easily": a negated
+            # command the parser hung below the statement after it
+            return first.head, None, first.head.pos_ != "VERB"
+        if first is not None and (first.dep_ == "mark" or first.dep_ == "advmod" and first.lower_ in S.CONDITION_MARKS) \
+                and first.head.dep_ == "advcl":
             # "if you used soap, rinse/ccomp both sides ..., otherwise the soap leaves/ROOT a film": the
             # command behind a leading condition, which the parser hung below the statement after it
             main = first.head.head

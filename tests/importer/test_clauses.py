@@ -440,3 +440,16 @@ def test_a_title_case_line_without_punctuation_is_a_title_but_a_sentence_in_titl
                                                         StepText("Place The Cups On The Tray.")],
                                               require_instructions=False).steps
     assert title.instructions == () and [i.verb.lemma for i in step.instructions] == ["place"]
+
+
+def test_commands_the_parser_hung_below_the_statement_after_them_are_read():
+    """"when the kettle clicks, lift/advcl the lid ..., youll see/ROOT the steam": the commands behind a
+    leading "when" (an adverb, not a mark); "Don't tug/NN/dep hard: the thread snaps/ROOT": a negated
+    command the tagger made a noun."""
+    from app.importer.service import StepText, get_importer
+
+    when, tug = get_importer().import_steps("kettle", [
+        StepText("when the kettle clicks, lift the lid and check the water, youll see the steam right away"),
+        StepText("Don't tug hard: the thread snaps easily.")], require_instructions=False).steps
+    assert [i.verb.lemma for i in when.instructions] == ["lift", "check"]
+    assert [(i.verb.lemma, i.negated) for i in tug.instructions] == [("tug", True)]
