@@ -535,6 +535,7 @@ class SemanticParser:
                 continue    # "from top to bottom": a manner
             if previous is not None and S.modifies_landmark(previous, p) and not self._relative_place(p) \
                     and not self._inner_place(previous, p) and not self._amount_landmark(previous) \
+                    and not self._stuff_goal(previous) \
                     and not self._held_place(S.prep_parts(previous, self.lex)[0], p, previous) \
                     or S.elliptic_condition(p) \
                     or (p.lower_ == "for" and p.i < verb.i) \
@@ -687,6 +688,12 @@ class SemanticParser:
         describe; the phrase behind it is the action's."""
         pobj = next((c for c in goal.children if c.dep_ == "pobj"), None)
         return pobj is not None and self.lex.lexnames(self.lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_), top=1) == ["noun.quantity"]
+
+    def _stuff_goal(self, goal: Token) -> bool:
+        """"stir the sugar into the milk in a saucepan": a stuff something goes into is no place a
+        locative behind it describes; the saucepan is where the stirring happens."""
+        pobj = next((c for c in goal.children if c.dep_ == "pobj"), None)
+        return goal.lower_ in ("into", "in") and pobj is not None and self.lex.is_substance(pobj.lemma_.lower())
 
     def _inner_place(self, goal: Token, p: Token) -> bool:
         """"in the fridge on a middle shelf", "in the cupboard on the top shelf": behind an appliance

@@ -1082,3 +1082,15 @@ def test_a_two_noun_compound_wordnet_has_is_one_word_whatever_its_sense(parse, t
     body temperature an attribute, and each is one landmark."""
     (ins,) = parse(text)
     assert [o.noun.lemma for p in ins.preps for o in p.objects] == [landmark]
+
+
+@pytest.mark.parametrize("text, preps", [
+    ("Stir the sugar into the milk in a saucepan.", {("into", ("milk",)), ("in", ("saucepan",))}),
+    ("Wash the towels in warm water on the gentle setting.", {("in", ("water",)), ("on", ("setting",))}),
+    ("Put the spoons into the box on the shelf.", {("into", ("box",))}),
+])
+def test_a_place_behind_a_stuff_is_the_action_s_not_the_stuff_s(parse, text, preps):
+    """"into the milk in a saucepan": milk is in no place of its own, the stirring happens in the pan;
+    "into the box on the shelf" says which box."""
+    (ins,) = parse(text)
+    assert _core(ins)[2] == frozenset(preps)
