@@ -503,8 +503,10 @@ class Lexicon:
         if prep in ("on", "at") and any(c.dep_ == "amod" and c.lower_ in phrase_words()["levels"] for c in landmark.children):
             return False    # "on low speed", "at medium power": a setting of the device, kept
         if prep == "between" and landmark.tag_ == "NNS" and landmark.dep_ == "pobj" and not any(
-                c.dep_ in ("det", "poss", "nummod", "amod", "compound", "conj") for c in landmark.children):
-            # (a list is a place: "tuck socks between towels and sheets")
+                c.dep_ in ("det", "poss", "nummod", "amod", "compound", "conj") or c.dep_ == "prep" and c.lower_ == "of"
+                for c in landmark.children):
+            # (a list is a place: "tuck socks between towels and sheets"; so are sheets of a stuff:
+            # "stack them between sheets of parchment")
             return True     # "wait an hour between coats", "spray the brushes between washes": when, not where
         owned = any(c.dep_ == "poss" for c in landmark.children)
         if owned and prep in ("in", "into", "inside") and self.physical(lemma):

@@ -62,10 +62,11 @@ def unit_of(tok: Token) -> Unit | None:
         if form in units():
             unit = units()[form]
             if unit.kind == "measured":
-                # "a sheet of foil", "two strips of tape" measure the stuff; "the strips of flesh" are
-                # the pieces themselves
+                # "a sheet of foil", "two strips of tape", "between sheets of parchment" measure the
+                # stuff; "the strips of flesh" are the pieces themselves
                 counted = any(c.dep_ in ("det", "nummod") and (c.lower_ in ("a", "an", "another") or c.like_num)
-                              for c in tok.children)
+                              for c in tok.children) or tok.tag_ == "NNS" and not any(
+                    c.dep_ in ("det", "poss", "nummod", "amod") for c in tok.children)
                 return Unit(unit.name, "indefinite") if counted else None
             return unit
     return None

@@ -1094,3 +1094,16 @@ def test_a_place_behind_a_stuff_is_the_action_s_not_the_stuff_s(parse, text, pre
     "into the box on the shelf" says which box."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Layer the cookies between sheets of wax paper in the tin.",
+     ("layer", ("cookie",), frozenset({("between", ("wax_paper",)), ("in", ("tin",))}))),
+    ("Pipe lengths of dough into the hot oil.", ("pipe", ("dough",), frozenset({("into", ("oil",))}))),
+    ("Lift the strips of skin off the fish.", ("lift", ("strip",), frozenset({("off", ("fish",))}))),
+])
+def test_bare_plural_sheets_or_lengths_of_a_stuff_measure_the_stuff(parse, text, expected):
+    """"between sheets of wax paper", "lengths of dough": the stuff, as "a sheet of foil" is foil;
+    "the strips of skin" are the strips."""
+    (ins,) = parse(text)
+    assert _core(ins) == expected
