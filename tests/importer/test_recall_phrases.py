@@ -1107,3 +1107,14 @@ def test_bare_plural_sheets_or_lengths_of_a_stuff_measure_the_stuff(parse, text,
     "the strips of skin" are the strips."""
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, lemmas", [
+    ("Peel the carrots with a vegetable peeler.", ("carrot", "peeler")),
+    ("Throw away the leftovers and rinse the pliers.", ("leftover", "pliers")),
+])
+def test_a_noun_in_er_keeps_its_own_lemma_not_the_verb_spacy_reads_in_it(parse, text, lemmas):
+    """Where the tagger reads a verb in the noun, its lemma is the verb's ("peel", "left"); WordNet has
+    the nouns "peeler" and "leftover" (and "pliers" stays a plural tool)."""
+    words = tuple(o.noun.lemma for i in parse(text) for o in [*i.objects, *(x for p in i.preps for x in p.objects)])
+    assert words == lemmas
