@@ -152,3 +152,16 @@ def test_the_action_concept_of_household_commands(importer, text, concept):
 def test_heating_or_melting_is_food_preparation_only_for_food(importer, text, action):
     (ins,), _ = importer.instructions(text)
     assert ins.action == action
+
+
+@pytest.mark.parametrize("text", [
+    "Tape the paper template to the board.",
+    "Cut out the shapes and lay them on the tray.",
+    "Shake the tent out and roll it up.",
+    "Squeeze two drops of resin onto the chip.",
+])
+def test_things_of_crafts_and_outdoors_are_imported_into_the_knowledge_base(text):
+    """A template, cut-out shapes, a tent, resin: every object and landmark maps to a concept, so the
+    instruction reaches the knowledge base (no missing concept mapping)."""
+    instrs, _ = get_importer().instructions(text)
+    assert instrs and all(o.noun.concept for i in instrs for o in [*i.objects, *(x for p in i.preps for x in p.objects)])
