@@ -165,3 +165,13 @@ def test_things_of_crafts_and_outdoors_are_imported_into_the_knowledge_base(text
     instruction reaches the knowledge base (no missing concept mapping)."""
     instrs, _ = get_importer().instructions(text)
     assert instrs and all(o.noun.concept for i in instrs for o in [*i.objects, *(x for p in i.preps for x in p.objects)])
+
+
+@pytest.mark.parametrize("text, action", [
+    ("Braid the three ropes loosely.", "ShapingSomething"),
+    ("Tease the knots apart with your fingers.", "SeparatingSomething"),
+    ("Save the cooking water for the sauce.", "Storing"),
+])
+def test_verb_senses_the_golds_gave_an_action_now_have_one(text, action):
+    (ins,), _ = get_importer().instructions(text)
+    assert ins.action == action
