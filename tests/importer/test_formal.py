@@ -159,6 +159,8 @@ def test_heating_or_melting_is_food_preparation_only_for_food(importer, text, ac
     "Cut out the shapes and lay them on the tray.",
     "Shake the tent out and roll it up.",
     "Squeeze two drops of resin onto the chip.",
+    "Sand each slat of the bench and read the manual.",
+    "Lift the meat off the carcass.",
 ])
 def test_things_of_crafts_and_outdoors_are_imported_into_the_knowledge_base(text):
     """A template, cut-out shapes, a tent, resin: every object and landmark maps to a concept, so the
