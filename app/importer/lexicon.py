@@ -167,9 +167,10 @@ class Lexicon:
         known = [f for f in (lemma, surface) if f and self.wn.lemmas(f, "n")]
         single = surface[:-1] if surface.endswith("ers") else surface
         if single.endswith("er") and single.startswith(lemma) and len(lemma) < len(single) - 1 and self.wn.lemmas(single, "n"):
-            # "a vegetable peeler", "the leftovers": a lemma the tagger took from a verb ("peel", "left") is
-            # the doing; the noun named after it is WordNet's
+            # "a vegetable peeler": a lemma the tagger took from a verb ("peel") is the doing; the noun
+            # named after it is WordNet's
             return single
+        if known and surface and not self.physical(known[0]):
             # "leaves": spaCy's lemma "leave" is a leave of absence; a plural that WordNet reads
             # as a physical thing ("leaf") is that thing
             physical = [c for c in self.wn._morphy(surface, "n") if self.physical(c)]
