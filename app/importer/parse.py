@@ -45,6 +45,8 @@ _SOME_STUFF = frozenset({"the", "more", "little", "extra", "some", "enough"})   
 _BARE_PARTICLES = {"off", "down", "up", "out"}     # "dry off the glasses"; but "walk down the hall"
 _ABOUT = frozenset({"about", "around", "roughly", "approximately"})
 _REDOING = frozenset({"repeat", "do", "redo"})
+# where a verb of placing puts its thing, hung at the end of the object's "of" chain
+_CHAIN_END_PLACES = frozenset(S.GOAL_PREPS | {"around", "over", "under", "beside", "behind", "between"})
 _WHAT_WAS_DONE = frozenset({"it", "this", "that", "same"})
 _READER_SELF = {"yourself", "yourselves"}    # "treat yourself": the reader is no thing the robot acts on
 
@@ -320,7 +322,7 @@ class SemanticParser:
                 # its thing to a place takes it, hung at the end of the "of" chain ("lay a ring of
                 # stones/pobj around/prep<stones the pit")
                 prep_toks += [c for t in S.of_chain(d)[-1:] for c in t.children if c.dep_ == "prep"
-                              and c.lower_ in S.GOAL_PREPS | {"around", "over", "under", "beside", "behind", "between"} and c not in prep_toks]
+                              and c.lower_ in _CHAIN_END_PLACES and c not in prep_toks]
         for prt, ground in landed:
             objs = [o for t in S.coordinated(ground) for o, _ in self.objects.build_all(t, b, ante)]
             # (a path is no post-condition of moving a thing: "run your hand down/prt each leg")
