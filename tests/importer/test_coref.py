@@ -41,6 +41,9 @@ def _referent(parser, text, ante=None, at=-1, slot="object"):
     # a landmark pronoun is never its own instruction's object, and "in it" wants a container
     ("Take the chicken out of the bag and put the vegetables in it.", "in", ["bag"]),
     ("Open the oven and put the tray in it.", "in", ["oven"]),
+    # a thing laid in it goes into the pan that holds the butter, not into the butter
+    ("Melt the butter in a wide pan and lay the fish fillets in it.", "in", ["pan"]),
+    ("Warm a little oil in the wok and arrange the prawns in it.", "in", ["wok"]),
     # recency and role still win where nothing speaks against them
     ("Take the cup out of the cupboard and put it on the table.", "object", ["cup"]),
     ("Pick up the plate and wipe it.", "object", ["plate"]),
