@@ -49,6 +49,7 @@ _REDOING = frozenset({"repeat", "do", "redo"})
 _CHAIN_END_PLACES = frozenset(S.GOAL_PREPS | {"around", "over", "under", "beside", "behind", "between"})
 _WHAT_WAS_DONE = frozenset({"it", "this", "that", "same"})
 _READER_SELF = {"yourself", "yourselves"}    # "treat yourself": the reader is no thing the robot acts on
+_BESIDE = frozenset({"behind", "beside"})     # "on the floor behind the seat": a second place of the thing ("near" says which)
 
 
 @functools.lru_cache(maxsize=2)
@@ -619,6 +620,8 @@ class SemanticParser:
         if pobj is None or word not in ("on", "onto", "in", "into", "with"):
             return False
         lemma = self.lex.noun_lemma(pobj.lemma_.lower(), pobj.lower_)
+        if q.lower_ in _BESIDE and word != "with":
+            return True     # "put it on the floor behind the seat": a second relation of the thing put
         if q.lower_ in ("under", "in") and self.lex.is_substance(lemma):
             return True     # "rinse them in a sieve under cold water", "scrub it with a brush in soapy water"
         if q.lower_ == "under" and word != "with":

@@ -452,3 +452,14 @@ def test_a_tool_that_closes_the_phrase_but_hangs_on_the_object_s_participle_is_t
     assert ins.verb.lemma == "pull_out" and ("with", ("tweezer",)) in _core(ins)[2]
     (lined,) = parse("Set the loaves on a rack lined with a cloth.")      # which rack, no tool of setting
     assert _core(lined) == ("set", ("loaf",), frozenset({("on", ("rack",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Leave the boots on the mat behind the sofa.",
+     ("leave", ("boot",), frozenset({("on", ("mat",)), ("behind", ("sofa",))}))),
+    ("Set the bucket on the floor beside the bathtub.",
+     ("set", ("bucket",), frozenset({("on", ("floor",)), ("beside", ("bathtub",))}))),
+])
+def test_a_place_behind_or_beside_another_is_a_second_place_of_the_thing(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
