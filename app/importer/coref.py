@@ -53,6 +53,7 @@ _ABSTRACT = frozenset({"noun.act", "noun.cognition", "noun.communication", "noun
                        "noun.time", "noun.event", "noun.attribute", "noun.state", "noun.relation", "noun.process"})
 _UNTOUCHABLE = frozenset({"noun.attribute", "noun.quantity", "noun.phenomenon"})   # (a half or a drop acted on is a thing)
 _STUFF = ("FluidTangibleThing", "Granular")
+_PARTS_AND_PIECES = ("PhysicalPartOfObject", "Portion", "PieceOfFood", "ShapedPiece", "Strip-Piece", "PortalCovering")
 _REMOVING = frozenset({"off", "off_of", "from"})
 _REMOVED_STUFF = ("Dirtiness", "LayerOfSubstance", "Ice")   # stuff scraped or knocked off is gone
 _CLEARING = frozenset({"trim", "skim", "scrape", "blot", "wipe", "brush", "knock", "peel", "shake", "dust", "sweep"})
@@ -378,7 +379,10 @@ class Resolver:
         """The ontology's object classes for the action of the verb's first sense (empty: none)."""
         senses = self.lex.wn.synsets(verb, "v")
         action = load_mapping().concept_for_synset(senses[0].name(), wordnet=self.lex.wn) if senses else None
-        return load_ontology().preferences(action)[0] if action else ()
+        wants = load_ontology().preferences(action)[0] if action else ()
+        # (the ontology files parts and pieces under regions, but a lid, a handle or a strip is a
+        # thing one puts or lifts like any other: "dip a strip in the paste; lay it across ...")
+        return wants + _PARTS_AND_PIECES if "HouseholdObject" in wants else wants
 
     def _numbers(self, doc: Doc) -> dict[str, bool | None]:
         """Noun lemma -> plural, for the nouns of a parsed piece (None: written both ways)."""

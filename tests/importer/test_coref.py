@@ -44,6 +44,8 @@ def _referent(parser, text, ante=None, at=-1, slot="object"):
     # a thing laid in it goes into the pan that holds the butter, not into the butter
     ("Melt the butter in a wide pan and lay the fish fillets in it.", "in", ["pan"]),
     ("Warm a little oil in the wok and arrange the prawns in it.", "in", ["wok"]),
+    # a piece or a part is a thing one lays like any other, not the glue it was dipped in
+    ("Dip a strip in the glue and lay it across the crack.", "object", ["strip"]),
     # recency and role still win where nothing speaks against them
     ("Take the cup out of the cupboard and put it on the table.", "object", ["cup"]),
     ("Pick up the plate and wipe it.", "object", ["plate"]),
