@@ -45,6 +45,7 @@ _MODAL_CUE = "You should "   # a verb reading after a modal: "You should flush/V
 _CONNECTORS = {",", ";", "and", "or", "then", "&"}
 _OPENERS = ("ADV", "PUNCT", "CCONJ", "INTJ", "SPACE")
 _LABELS_PATH = Path(__file__).with_name("data") / "line_labels.txt"
+_BULLET = re.compile("^(\\s*)[\u2022\u25e6\u25aa\u25cf\u25cb\u25a0\u2023\u2043\u2219\u00b7\u25ba\u25b6\u27a4\u2713\u2714]")  # bullets: • ◦ ▪ ● ...
 _SPACED_DASH = re.compile(r"(?<=[^\d\s]) [-–—] (?=[^\d\s])")    # not "3 - 4 minutes"
 _CLAUSES = {"advcl", "xcomp", "ccomp", "relcl", "acl", "pcomp", "csubj"}
 # prepositions a leading phrase opens with (not a subordinator: "if it leans loosen it" is no noun phrase)
@@ -56,6 +57,7 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None, title: 
     from app.importer.parse import StepParse
 
     text = _plain_letters(text[:MAX_STEP_CHARS])    # a "step" longer than this is page text, not a command
+    text = _BULLET.sub(r"\1-", text)     # "• Lift out the cutter": a list mark, read as the dash it is
     # "Rinse the cups - don't use soap", "Stir the soup; it burns easily": two sentences (same length)
     text = _SPACED_DASH.sub(" . ", text).replace("; ", ". ")
     # temperatures ("to 400 degrees F (200 degrees C)") derail the parse: read them off the text,
@@ -87,8 +89,11 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None, title: 
         ante = _aside(parser, aside, offset, built, ante)
     built.sort(key=lambda b: b.offset)
     _resolve_summary_forward(built, parser.lex)
+    coref = parser.objects.coref
     if ante is not None and ante is not antecedent:
-        ante = replace(ante, mentions=parser.objects.coref.mentions(built) + parser.objects.coref.topics(antecedent))
+        ante = replace(ante, mentions=coref.mentions(built) + coref.carried(antecedent, doc))
+    elif ante is not None:      # (a step with no command may still name the pet: "Puppies like a small den")
+        ante = coref.restated(ante, doc)
     for offset, amount in temperatures:
         host = [b for b in built if S.original_offset(S.original_offset(b.offset, removed), squeezed) < offset]
         if host:
@@ -203,6 +208,8 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         return ante     # "I walk to the bedroom, then find the computer": a narrative, every verb is told
     if first is not None and _described_subject(first):
         return ante     # "Batter that sticks to the iron burns ...": a statement about a thing
+    if _listed_amount(sent) or _spec_list(sent):
+        return ante     # "1 egg, beaten with 1 tablespoon of milk", "Fuel type: unleaded gasoline, 91 octane"
     cut = _statement_cut(sent, parser.lex) if split else None
     if cut is not None:
         # "screw each one in by hand first, it should go in easily": the command and the statement
@@ -301,6 +308,28 @@ def _behind_cue(parser: SemanticParser, sent: Span, verb: Token, delta: int, bui
     for s in _piece_sents(parser, PROMPT + rest[0].lower() + rest[1:], prompt=True):
         again = _parse(parser, s, delta + verb.idx - len(PROMPT), retry, again)
     return retry, again
+
+
+def _listed_amount(sent: Span) -> bool:
+    """The sentence opens with an amount of a thing, not a list number: a line of an ingredient
+    list ("3/4 cup (60 g) of grated Parmesan", "1 egg, beaten"), never a command (every such line of
+    the development golds is empty); an amount of time opens a command ("10 minutes later, add ...")."""
+    words = [t for t in sent if not t.is_space]
+    if len(words) < 2 or not words[0].like_num or words[1].text in (".", ")", ":") or words[1].tag_ not in ("NN", "NNS", "JJ"):
+        return False
+    unit = Q.unit_of(words[1])
+    return unit is None or unit.kind != "time"
+
+
+def _spec_list(sent: Span) -> bool:
+    """"Pack contents: 4 latches, 4 catches, ...", "Fuel type: unleaded gasoline, 91 octane": a
+    two-noun label and a list behind its colon with no verb, which names what there is and commands
+    nothing ("Check the manual: most cars take chains" has a verb, and an article in its label)."""
+    words = [t for t in sent if not t.is_space]
+    if len(words) < 4 or words[2].text != ":" or not all(t.tag_ in ("NN", "NNS", "NNP", "NNPS") for t in words[:2]):
+        return False
+    rest = words[3:]
+    return any(t.text == "," for t in rest) and not any(t.pos_ in ("VERB", "AUX") for t in rest)
 
 
 def _described_subject(first: Token) -> bool:
@@ -672,7 +701,9 @@ def heading_label(doc: Doc, lex) -> int | None:
         return colon.idx + 1
     if not lex.is_base_verb(after.lower_):
         return None
-    if any(t.pos_ in ("DET", "PRON", "ADP", "AUX", "SCONJ") or not (t.is_alpha or t.like_num) for t in label):
+    # ("The base: pour sea water over ...": an article may open the name of the part)
+    named = label[1:] if len(label) > 1 and label[0].lower_ == "the" else label
+    if any(t.pos_ in ("DET", "PRON", "ADP", "AUX", "SCONJ") or not (t.is_alpha or t.like_num) for t in named):
         return None
     if lex.is_base_verb(label[0].lower_) and label[-1].pos_ not in ("NOUN", "PROPN", "NUM"):
         return None

@@ -66,7 +66,9 @@ W_NUMBER = 3.0      # "it" for a plural or a group, "them" for a singular
 W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
 ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "named_place": 0.5, "landmark": 0.0, "member": 0.0,
-        "topic": -0.3}     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
+        "topic": -0.3,     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
+        "animate": -0.3}   # the pet or person last named, for "him"/"her" however far back ("Let him go in")
+_UNAGED = frozenset({"topic", "animate"})
 _NAMED = frozenset({"named", "named_place", "subject", "introduced"})    # roles of words named outside the commands
 TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named one)
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
@@ -164,7 +166,7 @@ class Resolver:
             c.dep_ in ("prt", "advmod") and c.lower_ == "in" for c in b.verb.children)
 
         def score(c: Candidate) -> float:
-            s = ROLE[c.role] - W_AGE * (0 if c.role == "topic" else c.age) + (W_LATER if c.role == "landmark" else 0.0)
+            s = ROLE[c.role] - W_AGE * (0 if c.role in _UNAGED else c.age) + (W_LATER if c.role == "landmark" else 0.0)
             s -= W_SIDE if any(o.noun.lemma in _SIDES for o in c.objs) else 0.0
             if c.plural is not None and c.plural != plural:
                 s -= W_NUMBER
@@ -230,6 +232,8 @@ class Resolver:
         if ante is not None and ante.mentions and (carried or not (own and earlier)):
             # the previous step's things, each as old as its instruction there
             for m in ante.mentions:
+                if m.role == "animate":
+                    continue
                 if m.role == "topic":
                     if all(o.noun.lemma not in seen for o in m.objs):
                         found.append(Candidate(m.objs, m.plural, "topic", TOPIC_AGE))
@@ -240,6 +244,10 @@ class Resolver:
             if ante.group:      # "Wash the apples and the pears. Dry them."
                 found.append(Candidate(ante.group, True, "object", len(b.earlier) + 1))
             found.append(Candidate((ante,), None, "object", len(b.earlier) + 1))    # named before all these
+        if ante is not None and pronoun.lower_ in ANIMATE_PRONOUNS:
+            # (the pet or person named steps before, in view of "him" or "her" whatever came since)
+            found += [Candidate(m.objs, m.plural, "animate", TOPIC_AGE) for m in ante.mentions
+                      if m.role == "animate" and all(o.noun.lemma not in seen for o in m.objs)]
         # (a thing acted on that WordNet files under a group or a quantity is still a thing: "put
         # the chunks in a pot, cover them")
         # (and a word named outside the commands is a thing only in its usual senses: "when the surface
@@ -301,10 +309,26 @@ class Resolver:
         clean = replace(objs[0], group=(), mentions=())
         return replace(clean, mentions=(Mention((clean,), plural, "topic", 0),))
 
-    @staticmethod
-    def topics(ante: Obj | None) -> tuple[Mention, ...]:
-        """The title's mention an antecedent carries on to the next step."""
-        return tuple(m for m in ante.mentions if m.role == "topic") if ante is not None else ()
+    def carried(self, ante: Obj | None, tokens: Iterable[Token]) -> tuple[Mention, ...]:
+        """What a step hands on besides what its commands named: the title's thing, and the animal or
+        person the how-to handles, for a "him" or "her" however many steps later -- the last one the
+        step's words name ("Puppies like a den", "...for your puppy to stand up"), else the one handed on."""
+        kept = tuple(m for m in ante.mentions if m.role in _UNAGED) if ante is not None else ()
+        last = next((o for _, o in self.named(tokens) if self.animate(o)), None)     # (named: last first)
+        if last is None:
+            return kept
+        return tuple(m for m in kept if m.role != "animate") + (
+            Mention((replace(last, group=(), mentions=()),), None, "animate", 0),)
+
+    def restated(self, ante: Obj, tokens: Iterable[Token]) -> Obj:
+        """The antecedent a step without a command hands on: the same things, and the animal or
+        person the step's words name."""
+        return replace(ante, mentions=tuple(m for m in ante.mentions if m.role not in _UNAGED) + self.carried(ante, tokens))
+
+    def animate(self, obj: Obj) -> bool:
+        """The word's first WordNet sense is an animal or a person ("puppy", "hen", "child")."""
+        first = self.lex.wn.synsets(obj.noun.lemma, "n")[:1]
+        return any(h.name() in _ANIMATE for s in first for h in s.closure(lambda x: x.hypernyms()))
 
     def mentions(self, instrs: list[_Instr]) -> tuple[Mention, ...]:
         """What a step's instructions (in reading order) named, for the pronouns of the next step,

@@ -50,6 +50,12 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             t.dep_, before.dep_, before.head = "dobj", "amod", t
             for c in [c for c in before.children if c.dep_ == "det"]:
                 c.head = t
+        if t.dep_ == "dobj" and t.tag_ == "JJ" and before is not None and before.head.i == t.i \
+                and before.dep_ in ("amod", "compound") and before.tag_ in ("NN", "NNS") and lex.physical(before.lemma_.lower()):
+            # "Lay the loom/amod flat/JJ/dobj on the table": the noun is the object, the adjective how it lies
+            for c in [c for c in t.children if c.i < before.i]:
+                c.head = before
+            before.dep_, before.head, t.dep_ = "dobj", t.head, "oprd"
         if t.idx in misread and t.dep_ in ("ccomp", "xcomp", "advcl", "dep") and t.head.pos_ == "VERB" \
                 and t.head.i < t.i and not any(c.dep_ == "dobj" for c in t.head.children):
             t.dep_ = "dobj"     # "Peel the garlic cloves/VBZ/ccomp": the compound is the verb's object

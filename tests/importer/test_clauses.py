@@ -151,7 +151,12 @@ def test_a_spaced_dash_or_a_semicolon_ends_a_sentence(parse, text, verbs):
 
 
 @pytest.mark.parametrize("text", ["Ingredients: flour, eggs, milk.", "Feel free to add more garlic.",
-                                  "Tip: You can also use lemon juice."])
+                                  "Tip: You can also use lemon juice.",
+                                  # a line of an ingredient list, whatever verb its noun also is
+                                  "1 sheet of baking paper, cut to fit the tin",
+                                  "1 egg, whisked with a fork",
+                                  # a two-noun label and a list that commands nothing
+                                  "Box contents: 2 brackets, 6 screws, 1 wall plug."])
 def test_lists_suggestions_and_statements_give_no_command(parse, text):
     assert parse(text) == ()
 
@@ -160,10 +165,18 @@ def test_lists_suggestions_and_statements_give_no_command(parse, text):
     ("Step 2: Add the eggs.", ["add"], False),
     ("Tip: Use a timer.", ["use"], False),              # a tip that commands is a command
     ("Warning: Never put metal in the microwave.", ["put"], True),
+    ("The frame: sand the edges lightly.", ["sand"], False),     # an article may open the part's name
+    ("\u2022 Lift out the tray and tap it on a towel.", ["lift", "tap"], False),   # a bullet is a list mark
+    ("10 minutes later, add the rice.", ["add"], False),        # an amount of time opens a command
 ])
 def test_a_heading_label_still_heads_its_command(parse, text, verbs, negated):
     found = parse(text)
     assert [i.verb.lemma for i in found] == verbs and found[0].negated == negated
+
+
+def test_an_adjective_the_parser_made_the_object_leaves_the_object_to_the_noun_before_it(parse):
+    """"Lay the quilt/amod flat/JJ/dobj on the bed": the quilt is laid, flat is how it lies."""
+    assert _cores(parse("Lay the quilt flat on the bed.")) == [("lay", ("quilt",), frozenset({("on", ("bed",))}))]
 
 
 @pytest.mark.parametrize("text, verbs", [

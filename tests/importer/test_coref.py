@@ -452,3 +452,14 @@ def test_a_landmark_that_is_a_quality_or_a_phenomenon_is_no_referent(parser):
     before = parser.parse_step("If a lump of toffee forms, stir the syrup over low heat until it melts again.")
     assert _referent(parser, "Let it cool in the pan for 10 minutes and pour it into a clean jug.", before.antecedent,
                      at=0) == [("syrup", True)]
+
+
+def test_him_or_her_names_the_pet_named_steps_before_not_the_things_handled_since():
+    """"him" wants an animal or a person: the kitten a statement named two steps back, not the door
+    or the towel the commands since acted on (neither is animate)."""
+    steps = ["Kittens love a warm hiding place.", "Fold an old towel into the basket.",
+             "Open the little door and let him walk in.", "Stroke him gently and close the door."]
+    per_step = _objects_per_step("Settle a Kitten in a Basket", steps)
+    assert per_step[2][-1] == ("let", ["kitten"])
+    assert per_step[3] == [("stroke", ["kitten"]), ("close", ["door"])]
+
