@@ -713,6 +713,13 @@ def outside(tokens: list[Token], stop: set[int]) -> list[Token]:
 # where the thing's part points in an absolute "with" ("with the sauce on the side" stays a partner)
 _POSE_PREPS = frozenset({"along", "at", "facing", "toward", "towards", "against", "between"})
 _PART_PREPS = frozenset({"under", "above", "below", "beneath"})   # "with the nodes under the water"
+_SIDE_PREPS = frozenset({"on", "over", "inside", "underneath"})   # "with its terminals on the same sides"
+
+
+def _on_the_side(prep: Token) -> bool:
+    """"with the sauce on the side": served beside it, a partner of the action."""
+    return prep.lower_ == "on" and any(g.dep_ == "pobj" and g.lower_ == "side" and [c.lower_ for c in g.children] == ["the"]
+                                       for g in prep.children)
 
 
 def _when(tok: Token) -> bool:
@@ -734,11 +741,16 @@ def absolute_with(p: Token) -> bool:
         # water at room temperature": a stuff's temperature)
         return True
     if pobj is not None and any(c.dep_ == "det" and c.lower_ == "the" or c.dep_ == "poss" for c in pobj.children) \
-            and any(c.dep_ == "prep" and c.lower_ in _PART_PREPS and c.i == pobj.i + 1 for c in pobj.children):
-        return True     # "with the nodes under the water": where its parts go (but "with a cloth under the tap")
+            and any(c.dep_ == "prep" and c.lower_ in _PART_PREPS | _SIDE_PREPS and c.i == pobj.i + 1 and not _on_the_side(c)
+                    for c in pobj.children):
+        # "with the nodes under the water", "with its terminals on the same sides": where its parts go
+        # (but "with a cloth under the tap")
+        return True
     if pobj is not None and p.i > 0 and doc[p.i - 1].text == "," and any(
-            c.dep_ == "prep" and c.lower_ in ("on", "in", "inside") and c.i > pobj.i for c in pobj.children):
-        return True     # "serve the water over ice, with a slice of lemon on the rim": how it looks
+            c.dep_ == "prep" and c.lower_ in SPATIAL_PREPS | _PART_PREPS and c.i > pobj.i for c in pobj.children):
+        # "serve the water over ice, with a slice of lemon on the rim", "lay the guitar on a table, with a
+        # towel under the neck": how it looks
+        return True
     if pobj is not None and any(_posed(a) for n in [pobj, *of_chain(pobj)] for a in n.children if a.dep_ == "acl"):
         # "with the bevelled edge of its blade facing up", "with a little coriander scattered on top"
         return True

@@ -463,3 +463,18 @@ def test_a_tool_that_closes_the_phrase_but_hangs_on_the_object_s_participle_is_t
 def test_a_place_behind_or_beside_another_is_a_second_place_of_the_thing(parse, text, expected):
     (ins,) = parse(text)
     assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # behind a comma, a thing and where it lies say how the whole looks: no partner of the action
+    ("Rest the violin on a cushion, with a soft cloth under its neck.",
+     ("rest", ("violin",), frozenset({("on", ("cushion",))}))),
+    # its own parts and where they go
+    ("Fit the new bulb in the socket with its pins on the same side as the notch.",
+     ("fit", ("bulb",), frozenset({("in", ("socket",))}))),
+    # but what is served beside it is served with it
+    ("Serve the stew with the rice on the side.",
+     ("serve", ("stew",), frozenset({("with", ("rice",)), ("on", ("side",))}))),
+])
+def test_a_with_phrase_that_says_how_a_thing_lies_is_no_partner(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == [expected]
