@@ -62,7 +62,7 @@ def read_words(path: Path) -> frozenset[str]:
 @functools.lru_cache(maxsize=1)
 def phrase_words() -> dict[str, frozenset[str]]:
     """The word lists of ``data/phrase_words.txt`` by kind (bare_idioms, manner, levels, quantifiers,
-    extents, conditions, positions)."""
+    extents, conditions, fibres, on_idioms, positions, ...)."""
     found: dict[str, set[str]] = {}
     for line in (_DATA / "phrase_words.txt").read_text(encoding="utf-8").splitlines():
         line = line.split("#", 1)[0]
@@ -495,6 +495,8 @@ class Lexicon:
         each person", "at the earliest time" (manner, beneficiary, time)."""
         lemma = self.noun_lemma(landmark.lemma_.lower(), landmark.lower_)
         names = self.lexnames(lemma)
+        if prep == "on" and lemma in phrase_words()["on_idioms"]:
+            return True     # "on your way out", "wash them on their own": when or how
         if not names or landmark.pos_ == "PRON":     # "over it" is about its antecedent
             return False
         if prep == "on" and lemma in _EVERY_SIDE and not any(c.dep_ == "prep" for c in landmark.children) \
@@ -533,6 +535,8 @@ class Lexicon:
             return True     # "in rows", "in a circle", "at an angle", "in a thin stream": an arrangement, a manner
         if prep == "in" and lemma in phrase_words()["conditions"]:
             return True     # "more often in hot weather": when, not where
+        if prep in ("across", "against", "with", "along") and lemma in phrase_words()["fibres"]:
+            return True     # "slice it across the grain": which way, no place
         if prep in ("in", "before", "after"):     # "in the evening", "before dinner" (but "in the pot")
             # ... and "in a circular motion": a way of acting, nothing physical
             # (not "in thirds": a result, a quantity first)

@@ -478,3 +478,14 @@ def test_a_place_behind_or_beside_another_is_a_second_place_of_the_thing(parse, 
 ])
 def test_a_with_phrase_that_says_how_a_thing_lies_is_no_partner(parse, text, expected):
     assert [_core(i) for i in parse(text)] == [expected]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Slice the beef thinly across the grain.", ("slice", ("beef",), frozenset())),     # which way the fibres run
+    ("Brush the suede gently against the nap.", ("brush", ("suede",), frozenset())),
+    ("Close the gate on your way out.", ("close", ("gate",), frozenset())),             # when
+    ("Wash the socks on their own in warm water.", ("wash", ("sock",), frozenset({("in", ("water",))}))),   # how
+    ("Never leave the cushions out in the rain.", ("leave", ("cushion",), frozenset())),   # the weather
+])
+def test_a_phrase_of_direction_time_or_weather_is_no_place(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == [expected]
