@@ -277,6 +277,9 @@ class SemanticParser:
                 if unit is not None and unit.kind == "time":    # "wait 5 minutes", "stir every minute"
                     b.time = b.time or Q.duration(tok)
                     continue
+                if unit is not None and unit.kind == "amount" and self._bare_measure(tok):
+                    b.quantities.extend(Q.measure(tok))
+                    continue        # "squeeze about 1 ounce (30 ml) into your palm": how much, no thing
                 # ("let the dress/compound hang": a noun the parser compounded with the verb is a noun)
                 if d.dep_ not in ("pobj", "compound") and self.lex.adjective_like(tok) and not self.objects.is_pronoun(tok) \
                         and not self.lex.is_substance(tok.lemma_.lower()):
@@ -608,6 +611,14 @@ class SemanticParser:
         plant twice before it is a food)."""
         lemma = self.lex.noun_lemma(tok.lemma_.lower(), tok.lower_)
         return self.lex.edible_or_stuff(tok.lemma_.lower(), tok.lower_) or "noun.food" in self.lex.lexnames(lemma)
+
+    def _bare_measure(self, tok: Token) -> bool:
+        """A numbered unit that measures and never holds ("12 inches", "1 ounce"; not "2 cups": a cup
+        is a thing too) with no stuff behind "of": a length or an amount, no thing acted on."""
+        senses = self.lex.wn.synsets(tok.lemma_.lower(), "n")
+        return bool(senses) and senses[0].lexname() == "noun.quantity" and Q.count_of(tok) is not None \
+            and not any(s.lexname() == "noun.artifact" for s in senses) \
+            and not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
 
     def _held_place(self, word: str, q: Token, goal: Token | None = None) -> bool:
         """"lay them on a towel on the counter", "keep it in a container in the fridge": behind a

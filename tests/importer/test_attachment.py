@@ -489,3 +489,15 @@ def test_a_with_phrase_that_says_how_a_thing_lies_is_no_partner(parse, text, exp
 ])
 def test_a_phrase_of_direction_time_or_weather_is_no_place(parse, text, expected):
     assert [_core(i) for i in parse(text)] == [expected]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a numbered length or amount with no stuff behind it measures; it is no thing acted on
+    ("Shake the tube and squeeze 2 ounces onto the sponge.",
+     [("shake", ("tube",), frozenset()), ("squeeze", (), frozenset({("onto", ("sponge",))}))]),
+    ("Squeeze about 1 ounce (30 ml) into your palm.", [("squeeze", (), frozenset({("into", ("palm",))}))]),
+    # a unit that is also a thing stays a thing
+    ("Put 2 cups on the tray.", [("put", ("cup",), frozenset({("on", ("tray",))}))]),
+])
+def test_a_bare_measure_is_no_object(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == expected
