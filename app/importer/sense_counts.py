@@ -6,6 +6,9 @@ From each gold instruction (``eval/GOLD_FORMAT.md``) :func:`train` counts
   ``verb_prep_kind``, the same with the *kind* of the landmark added to the preposition
   (``to:HouseholdQuantity`` for "bring to a boil", ``to:HouseholdObject`` for "bring to the
   table"): the paper ties a verb's sense to its prepositions, the landmark says which use it is;
+  ``verb_object_kind``: lemma -> kind of the first thing acted on -> synset -> n, from instructions
+  with no preposition ("make the bed/HouseholdObject" is tidying, "make a sauce/Stuff" cooking, "set
+  the timer" setting a device): the sense is tied to its objects too;
 * ``phrasal``: how often a phrasal verb was annotated joined, or as the plain verb with its
   particle in the text (``SenseCounts.phrasal_apart``: "lift the eggs out" is lifting);
 * ``action``: lemma -> synset -> action concept -> n, the concept annotators gave the verb in that
@@ -56,6 +59,7 @@ class SenseCounts:
         self.verb: dict[str, dict[str, int]] = defaultdict(dict, data.get("verb", {}))
         self.verb_prep: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_prep", {}))
         self.verb_prep_kind: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_prep_kind", {}))
+        self.verb_object_kind: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("verb_object_kind", {}))
         self.noun_context: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("noun_context", {}))
         self.phrasal: dict[str, dict[str, int]] = defaultdict(dict, data.get("phrasal", {}))
         self.action: dict[str, dict[str, dict[str, int]]] = defaultdict(dict, data.get("action", {}))
@@ -68,7 +72,8 @@ class SenseCounts:
 
     def save(self, path: Path = COUNTS_PATH) -> None:
         data = {"noun": self.noun, "verb": self.verb, "verb_prep": self.verb_prep,
-                "verb_prep_kind": self.verb_prep_kind, "noun_context": self.noun_context, "phrasal": self.phrasal,
+                "verb_prep_kind": self.verb_prep_kind, "verb_object_kind": self.verb_object_kind,
+                "noun_context": self.noun_context, "phrasal": self.phrasal,
                 "action": self.action}
         path.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 
@@ -148,6 +153,11 @@ def train(gold_records: Iterable[Mapping], counts: SenseCounts | None = None,
                     for table, key in ((counts.verb_prep, p["prep"]),
                                        (counts.verb_prep_kind, prep_key(p["prep"], kind(landmark)))):
                         counts.add(table.setdefault(verb["lemma"], {}), key, verb["synset"])
+                acted_on = ins.get("objects") or []
+                # (only where no preposition says more: the disambiguator asks for it there alone)
+                if acted_on and acted_on[0].get("synset") and not ins.get("preps"):
+                    counts.add(counts.verb_object_kind.setdefault(verb["lemma"], {}), kind(acted_on[0]["synset"]),
+                               verb["synset"])
             nouns = list(ins.get("objects", [])) + [o for p in ins.get("preps", []) for o in p["objects"]]
             for o in nouns:
                 if o.get("synset"):

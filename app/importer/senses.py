@@ -217,6 +217,9 @@ class SenseDisambiguator:
         # a preposition with its landmark's kind; one with no landmark ("take it outside": a "to"
         # with none) backs off to the preposition's own counts where the bare one was never seen
         by_kind, by_prep = self.counts.verb_prep_kind.get(lemma), self.counts.verb_prep.get(lemma, {})
+        # (and the kind of the first thing acted on, one more piece of evidence beside the prepositions)
+        by_object = self.counts.verb_object_kind.get(lemma)
+        object_kind = concept_kind(self.onto, objects[0].noun.concept) if objects and by_object else None
         # (stuff is a kind of thing: a "with" or "to" stuff never seen with the verb counts as a thing,
         # "take the coats to the cleaner/Stuff" as "take ... to a thing")
         keys = [prep_key(p, "HouseholdObject") if by_kind is not None and k not in by_kind
@@ -225,8 +228,11 @@ class SenseDisambiguator:
         for rank, name in enumerate(cands):
             concept = self._action_concept(name, lemma)
             learned = self.counts.share(self.counts.verb, lemma, name)
-            learned_prep = sum(self._given(by_prep, p, name, learned) if by_kind is None or k == p and k not in by_kind
-                               else self._given(by_kind, k, name, learned) for k, p in zip(keys, preps)) / len(preps)
+            evidence = [self._given(by_prep, p, name, learned) if by_kind is None or k == p and k not in by_kind
+                        else self._given(by_kind, k, name, learned) for k, p in zip(keys, preps)]
+            if object_kind is not None and object_kind in by_object and preps == [""]:
+                evidence.append(self._given(by_object, object_kind, name, learned))
+            learned_prep = sum(evidence) / len(evidence)
             score = _W_LEARNED * learned_prep + 1.0 / (rank + 1)
             if concept is not None:
                 score += _W_MAPPED + _W_PREP * self._prep_fit(concept, preps)
@@ -466,7 +472,7 @@ def is_blind(gold_path: str) -> bool:
 def main(argv: list[str] | None = None) -> None:
     """``python -m app.importer.senses GOLD.jsonl [...]``: rebuild ``data/sense_counts.json``.  The
     shipped file is learned from the development gold: ``../shared/data/howtos/comp_ehow``,
-    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev36`` -- never from a blind set
+    ``tests/fixtures/importer/heldout``, ``dev2`` to ``dev21`` and ``dev23`` to ``dev38`` -- never from a blind set
     (``heldout2`` and later: refused, by the first line of the README beside the gold file)."""
     import sys
 

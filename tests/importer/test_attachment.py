@@ -501,3 +501,11 @@ def test_a_phrase_of_direction_time_or_weather_is_no_place(parse, text, expected
 ])
 def test_a_bare_measure_is_no_object(parse, text, expected):
     assert [_core(i) for i in parse(text)] == expected
+
+
+def test_in_the_middle_of_is_in_the_middle_as_the_golds_write_it(parse):
+    """GOLD_FORMAT lists "in_the_center_of" but not "in_the_middle_of", and most golds write "in" with
+    the middle as landmark (the whole it is the middle of stays on it: "middle1 (of table1)")."""
+    (ins,) = parse("Stand the candle in the middle of the cake.")
+    assert _core(ins) == ("stand", ("candle",), frozenset({("in", ("middle",))}))
+    assert [o.noun.lemma for p in ins.preps[0].objects[0].preps for o in p.objects] == ["cake"]

@@ -50,6 +50,19 @@ def test_training_on_annotations_changes_the_choice(untrained):
     assert trained.annotate(_instr("get", ["jug"])).verb.synset == "bring.v.04"
 
 
+def test_the_kind_of_thing_acted_on_steers_the_verb_sense(untrained):
+    """Two annotated "make" lines of tidying and eight of cooking: with a thing of the house it is tidying, with a
+    stuff it is cooking; the same counts decide both ways by the object's kind alone."""
+    def made(synset, noun, noun_synset):
+        return {"instructions": [{"verb": {"lemma": "make", "synset": synset}, "preps": [],
+                                  "objects": [{"lemma": noun, "synset": noun_synset}]}]}
+    counts = train([made("make.v.27", "bed", "bed.n.01")] * 2 + [made("make.v.15", "soup", "soup.n.01")] * 8)
+    assert counts.verb_object_kind["make"] == {"HouseholdObject": {"make.v.27": 2}, "Stuff": {"make.v.15": 8}}
+    trained = SenseDisambiguator(untrained.wn, untrained.mapping, untrained.onto, untrained.stats, counts)
+    assert trained.annotate(_instr("make", ["sofa"])).verb.synset == "make.v.27"
+    assert trained.annotate(_instr("make", ["gravy"])).verb.synset == "make.v.15"
+
+
 def test_counts_round_trip_through_the_data_file(tmp_path):
     counts = train([{"instructions": [{"verb": {"lemma": "stir", "synset": "stir.v.01"}, "objects": [],
                                        "preps": [{"prep": "with", "objects": [{"lemma": "spoon", "synset": "spoon.n.01"}]}]}]}])
