@@ -229,6 +229,9 @@ class SemanticParser:
         measures = [d for d in dobjs[1:] if S.dimension(d) or S.target_measure(d) or S.distance_measure(d)]
         dobjs = [d for d in dobjs if d not in measures]
         prep_toks += [p for d in measures for p in d.children if p.dep_ == "prep" and p.lower_ != "of"]
+        # ("keep the heater 12 inches away/advmod<inches from the curtains": the relation is the action's)
+        prep_toks += [p for d in measures for a in d.children if a.dep_ == "advmod" and a.lower_ in S.NEXT_HEADS
+                      for p in a.children if p.dep_ == "prep"]
         # "pat them dry/ccomp with paper towels": the phrases of a state right behind the object are the verb's
         end = max((d.right_edge.i for d in dobjs), default=-2)
         prep_toks += [p for c in verb.children if c.dep_ in ("oprd", "acomp", "ccomp", "xcomp") and c.i == end + 1

@@ -509,3 +509,9 @@ def test_in_the_middle_of_is_in_the_middle_as_the_golds_write_it(parse):
     (ins,) = parse("Stand the candle in the middle of the cake.")
     assert _core(ins) == ("stand", ("candle",), frozenset({("in", ("middle",))}))
     assert [o.noun.lemma for p in ins.preps[0].objects[0].preps for o in p.objects] == ["cake"]
+
+
+def test_a_relation_hung_on_a_distance_is_the_actions(parse):
+    """"12 inches away from the curtains": how far, and from what -- the action's relation."""
+    assert [_core(i) for i in parse("Keep the lamp at least 12 inches (30 cm) away from the curtains.")] == [
+        ("keep", ("lamp",), frozenset({("away_from", ("curtain",))}))]
