@@ -217,7 +217,7 @@ class SenseDisambiguator:
         # a preposition with its landmark's kind; one with no landmark ("take it outside": a "to"
         # with none) backs off to the preposition's own counts where the bare one was never seen
         by_kind, by_prep = self.counts.verb_prep_kind.get(lemma), self.counts.verb_prep.get(lemma, {})
-        # (and the kind of the first thing acted on, one more piece of evidence beside the prepositions)
+        # (and, where no preposition speaks, the kind of the first thing acted on: "make the bed" tidies)
         by_object = self.counts.verb_object_kind.get(lemma)
         object_kind = concept_kind(self.onto, objects[0].noun.concept) if objects and by_object else None
         # (stuff is a kind of thing: a "with" or "to" stuff never seen with the verb counts as a thing,
