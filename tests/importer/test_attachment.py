@@ -515,3 +515,11 @@ def test_a_relation_hung_on_a_distance_is_the_actions(parse):
     """"12 inches away from the curtains": how far, and from what -- the action's relation."""
     assert [_core(i) for i in parse("Keep the lamp at least 12 inches (30 cm) away from the curtains.")] == [
         ("keep", ("lamp",), frozenset({("away_from", ("curtain",))}))]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Put two pumps of soap on the sponge.", ("put", ("soap",), frozenset({("on", ("sponge",))}))),
+    ("Squirt a swirl of cream on each cake.", ("squirt", ("cream",), frozenset({("on", ("cake",))}))),
+])
+def test_pumps_and_swirls_measure_the_stuff(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == [expected]
