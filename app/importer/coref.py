@@ -141,6 +141,7 @@ class Resolver:
         self.named = named
         self.kinds = functools.lru_cache(maxsize=8192)(self._kinds)
         self.action_wants = functools.lru_cache(maxsize=2048)(self._action_wants)
+        self.animate_lemma = functools.lru_cache(maxsize=8192)(self._animate_lemma)
 
     def resolve(self, pronoun: Token, b: _Instr, ante: Obj | None) -> tuple[Obj, ...]:
         """The thing(s) ``pronoun`` (an object or landmark of instruction ``b``) refers to."""
@@ -314,7 +315,10 @@ class Resolver:
         person the how-to handles, for a "him" or "her" however many steps later -- the last one the
         step's words name ("Puppies like a den", "...for your puppy to stand up"), else the one handed on."""
         kept = tuple(m for m in ante.mentions if m.role in _UNAGED) if ante is not None else ()
-        last = next((o for _, o in self.named(tokens) if self.animate(o)), None)     # (named: last first)
+        # (only words that may name one are built: every noun of every step would cost a build each)
+        maybe = [t for t in tokens if t.pos_ in ("NOUN", "PROPN", "ADJ")
+                 and self.animate_lemma(self.lex.noun_lemma(t.lemma_.lower(), t.lower_))]
+        last = next((o for _, o in self.named(maybe) if self.animate(o)), None)     # (named: last first)
         if last is None:
             return kept
         return tuple(m for m in kept if m.role != "animate") + (
@@ -326,8 +330,11 @@ class Resolver:
         return replace(ante, mentions=tuple(m for m in ante.mentions if m.role not in _UNAGED) + self.carried(ante, tokens))
 
     def animate(self, obj: Obj) -> bool:
+        return self.animate_lemma(obj.noun.lemma)
+
+    def _animate_lemma(self, lemma: str) -> bool:
         """The word's first WordNet sense is an animal or a person ("puppy", "hen", "child")."""
-        first = self.lex.wn.synsets(obj.noun.lemma, "n")[:1]
+        first = self.lex.wn.synsets(lemma, "n")[:1]
         return any(h.name() in _ANIMATE for s in first for h in s.closure(lambda x: x.hypernyms()))
 
     def mentions(self, instrs: list[_Instr]) -> tuple[Mention, ...]:
