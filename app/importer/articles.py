@@ -129,6 +129,8 @@ def _bare_noun(tokens, k: int, words, lex: Lexicon) -> bool:
     low = tok.lower_
     if _sweep(tokens, k, lex) or k > 0 and tokens[k - 1].lower_ == "by" and lex.by_body(low):
         return False    # "from top to bottom", "by hand": a manner, bare by nature
+    if k >= 2 and tokens[k - 1].lower_ == "by" and tokens[k - 2].lower_ == low:
+        return False    # "side by side", "section by section": so is a noun repeated around "by"
     if k > 0 and tokens[k - 1].lower_ == "between" and low.endswith("s") and (lex.wn.morphy(low, "n") or low) != low:
         return False    # "wait an hour between coats": a bare plural says when (lexicon.circumstantial)
     if k > 0 and lex.adverb_phrase(tokens[k - 1].lower_, low) and not (k + 1 < len(tokens) and tokens[k + 1].lower_ == "of"):
@@ -142,6 +144,9 @@ def _bare_noun(tokens, k: int, words, lex: Lexicon) -> bool:
             return True
     if not tok.is_alpha or any(low in words[kind] for kind in ("opener", "preposition", "particle", "connector")):
         return False
+    if low.endswith("ing") and lex.inflected_verb(low) and k + 1 < len(tokens) and (
+            tokens[k + 1].like_num or tokens[k + 1].lower_ in words["opener"]):
+        return False    # "by folding three corners", "after removing the lid": a gerund with its object
     if lex.has_adverb(low):
         return False    # "stir well", "bring home": an adverb, no noun phrase
     # a participle opens a noun phrase too: "in preheated oven", "add melted butter"

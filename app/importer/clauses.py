@@ -381,8 +381,9 @@ def _statement(sent: Span, lex) -> bool:
     # pile/VBP the coals ...")
     opener = next((t for t in sent if t.pos_ not in _OPENERS and not t.is_space), None)
     led = _behind_leading_phrase(sent, opener, lex) if opener is not None and opener.lower_ in _LEADING_PREPS else None
+    # ("Damp/VB soil cuts/NNS cleanly": the subject's adjective the tagger took for the command)
     return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) and (led is None or t.i != led.i) or passive(t)
-               or plural_subject(t) for t in sent)
+               or plural_subject(t) for t in sent) or S.adjective_subject_statement(sent[0], lex)
 
 
 def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],

@@ -555,5 +555,8 @@ class Lexicon:
             return True     # "hold the glass by the edges", "hang it by its hem": the part held, no place
         if prep == "by" and self.by_body(landmark.lower_) and not any(c.dep_ in ("det", "poss", "amod") for c in landmark.children):
             return True     # "wash it by hand", "by eye": a bare body part behind "by" is the means
+        if prep == "at" and lemma in phrase_words()["positions"] and names[0] != "noun.time" and any(
+                c.dep_ in ("amod", "det", "nummod") and c.lower_ != "the" for c in landmark.children):
+            return False    # "hang one at each end", "at the warm end": a place (but "at the end, add salt")
         # ("on the other end" is a place: a time only when that is the word's first sense)
         return prep in ("at", "during", "for") and "noun.time" in names or prep == "on" and names[0] == "noun.time"

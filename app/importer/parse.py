@@ -280,12 +280,16 @@ class SemanticParser:
                 if unit is not None and unit.kind == "time":    # "wait 5 minutes", "stir every minute"
                     b.time = b.time or Q.duration(tok)
                     continue
+                if Q.fill_part(tok):
+                    continue        # "keep the tank at least a quarter full": a fill level (_finish)
                 if unit is not None and unit.kind == "amount" and self._bare_measure(tok):
                     b.quantities.extend(Q.measure(tok))
                     continue        # "squeeze about 1 ounce (30 ml) into your palm": how much, no thing
                 # ("let the dress/compound hang": a noun the parser compounded with the verb is a noun)
+                # ("water or cleaner/JJR/conj": a comparative listed with a noun is the noun WordNet has)
                 if d.dep_ not in ("pobj", "compound") and self.lex.adjective_like(tok) and not self.objects.is_pronoun(tok) \
-                        and not self.lex.is_substance(tok.lemma_.lower()):
+                        and not self.lex.is_substance(tok.lemma_.lower()) \
+                        and not (tok.tag_ == "JJR" and tok.dep_ == "conj" and self.lex.has_noun(tok.lower_)):
                     continue        # "leave whole": an object complement, not a thing acted on ("turn on light",
                     #                 "pour liquid onto it" are)
                 if d.dep_ != "pobj" and self.lex.adverb_only(tok):
@@ -672,12 +676,16 @@ class SemanticParser:
         taken_out = b.particle in ("out", "off") or b.lemma.endswith(("_out", "_off")) or b.lemma == "remove"
         if taken_out and p.lower_ in ("at", "in", "on", "inside", "under", "behind"):
             return True     # "slide out the crumb tray at the bottom": where it is, so which tray
+        if p.lower_ == "with" and (b.lemma in phrase_words()["choosing"] or self.lex.chooses(b.lemma) and not taken_out):
+            # "use a box with a perch", "pick a sunscreen with an SPF of 30": a feature, whatever the
+            # verb takes (but "pick out the seeds with a spoon" takes them out with it)
+            return True
         if self.lex.takes_place(b.lemma):
             return False
         if p.lower_ == "on" and b.lemma in phrase_words()["checks"]:
             return True     # "check the date on the carton": which date (but "read the value on the display")
         if p.lower_ == "with":
-            return self.lex.chooses(b.lemma)
+            return False
         pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
         if p.lower_ == "at" and pobj is not None and pobj.lemma_.lower() in phrase_words()["positions"]:
             return True     # "open the vents at the top", "the camera hole at the top": which vents
@@ -735,8 +743,8 @@ class SemanticParser:
             b.objects[-1] = replace(b.objects[-1], preps=b.objects[-1].preps + (Prep(word, objs),))
 
     def add_prep(self, b: _Instr, p: Token, ante: Obj | None) -> None:
-        if S.absolute_with(p) or p.lower_ == "from" and S.bare_range(p, self.lex) is not None:
-            return      # "with the skin side down", "with the lid on"; "from top to bottom": a manner
+        if S.absolute_with(p) or p.lower_ == "from" and S.bare_range(p, self.lex) is not None or S.noun_by_noun(p):
+            return      # "with the skin side down", "with the lid on"; "from top to bottom", "side by side": a manner
         measured = S.dimension_measure(p)
         if measured is not None:
             b.quantities += Q.measure(measured)     # "refill it to a depth of 2 inches (5 cm)": how deep

@@ -10,13 +10,20 @@ Two repairs of the small model's habits on imperatives, both meaning-preserving:
 """
 from __future__ import annotations
 
+import re
+
 from spacy.language import Language
 from spacy.tokens import Doc, Span
 
 from app.importer.lexicon import Lexicon
 
 
+# "DON'T add ice", "DONT": the tokenizer splits a contraction only in lower or title case
+_CAPS_NEGATION = re.compile(r"\b(?:DON|DOESN|DIDN|CAN|WON|ISN|AREN|SHOULDN)['\u2019]?T\b")
+
+
 def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool = True) -> Doc:
+    text = _CAPS_NEGATION.sub(lambda m: m.group(0).capitalize(), text)     # (same length: offsets hold)
     doc = nlp(text)
     fixed = _lowercase_initial_verbs(lex, doc) if lowercase_initial else text
     if fixed != text:

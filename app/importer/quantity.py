@@ -162,6 +162,12 @@ def fill_level(tokens: list[Token]) -> Quant | None:
 
 
 _PARTS = {"halves": 2, "thirds": 3, "quarters": 4, "fourths": 4, "fifths": 5}
+
+
+def fill_part(tok: Token) -> bool:
+    """"keep the tank a quarter/dobj full/amod": the part of a fill level, no thing acted on."""
+    return (tok.lower_ in _PARTS or tok.lower_ in ("half", "third", "quarter", "fourth", "fifth")) and any(
+        c.dep_ == "amod" and c.lower_ == "full" for c in tok.children)
 _FRACTION_WORDS = {"half": 0.5, "one half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "two thirds": 2 / 3,
                    "a quarter": 0.25, "one quarter": 0.25, "three quarters": 0.75, "three fourths": 0.75}
 _FILL_LEVEL = re.compile(

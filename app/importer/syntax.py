@@ -100,8 +100,20 @@ def heads_complex_preposition(tok: Token, lex: Lexicon) -> bool:
 _TIME_COUNTS = frozenset({"whole", "entire", "every", "each", "same", "more", "few", "several", "many", "first", "next", "last"})
 
 
+def noun_by_noun(p: Token) -> bool:
+    """"Lay them side by side", "curl it section by section", "one by one": a noun repeated around
+    "by" says how the action proceeds, no place."""
+    pobj = next((c for c in p.children if c.dep_ == "pobj"), None)
+    return p.lower_ == "by" and p.i > 0 and pobj is not None and pobj.i == p.i + 1 \
+        and pobj.lower_ == p.doc[p.i - 1].lower_
+
+
 def how_often(tok: Token) -> bool:
-    """"Three times", "two or three more times", "the whole time": how often or how long, no thing."""
+    """"Three times", "two or three more times", "the whole time", "a couple of times": how often or
+    how long, no thing."""
+    if any(c.dep_ == "prep" and c.lower_ == "of" and any(g.dep_ == "pobj" and g.lower_ == "times" for g in c.children)
+           for c in tok.children):
+        return True     # the count heads, the times hang below "of"
     return tok.lemma_.lower() == "time" and any(
         c.dep_ in ("nummod", "amod", "det", "advmod") and (c.like_num or c.lower_ in _TIME_COUNTS) for c in tok.children)
 
@@ -863,6 +875,35 @@ def example_places(verb: Token) -> set[int]:
             out.add(c.i)
             out |= {g.i for g in c.children if g.dep_ == "conj" and g.pos_ == "ADP"}
     return out
+
+
+def adjective_subject_statement(tok: Token, lex) -> bool:
+    """"Wet/VB or damp hair sizzles/NNS on the barrel", "damp soil cuts cleanly": a word that is an
+    adjective too (and one joined to it), a bare noun and a verb in -s, whatever the parser made of
+    them, are a statement about the noun's thing, no command."""
+    doc, k = tok.doc, tok.i
+    if not lex.has_adjective(tok.lower_):
+        return False
+    if k + 2 < len(doc) and doc[k + 1].lower_ in ("or", "and") and lex.has_adjective(doc[k + 2].lower_):
+        k += 2
+    if k + 2 >= len(doc):
+        return False
+    noun, said = doc[k + 1], doc[k + 2]
+    if noun.tag_ != "NN" or not lex.has_noun(noun.lower_) or not said.lower_.endswith("s") or said.tag_ not in ("NNS", "VBZ"):
+        return False
+    verb = lex.wn.morphy(said.lower_, "v")
+    return verb is not None and verb != said.lower_ and lex.tagged_count(verb, "v") >= max(1, lex.tagged_count(verb, "n"))
+
+
+def opens_adjective_statement(tok: Token, lex) -> bool:
+    """``tok`` opens such a statement (its clause starts with it), or is the adjective joined to
+    the one that does ("wet or damp/VB hair sizzles")."""
+    doc = tok.doc
+    before = doc[tok.i - 1] if tok.i > tok.sent.start else None
+    if (before is None or before.is_punct or before.lower_ in ("and", "but")) and adjective_subject_statement(tok, lex):
+        return True
+    return before is not None and before.lower_ in ("or", "and") and tok.i - 2 >= tok.sent.start \
+        and opens_adjective_statement(doc[tok.i - 2], lex)
 
 
 def plural_taken_for_verb(tok: Token, lex) -> bool:

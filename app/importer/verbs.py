@@ -189,6 +189,8 @@ class VerbFinder:
         if tok.tag_ == "VBP" and any(c.dep_ == "compound" and c.tag_ == "NNS" and c.i == tok.i - 1
                                      and c.doc[c.left_edge.i].pos_ in ("ADJ", "DET", "NUM", "NOUN") for c in tok.children):
             return False    # "Flat screens/NNS/compound scratch/VBP easily": a plural subject the parser made a compound
+        if S.opens_adjective_statement(tok, self.lex):
+            return False    # "Wet or damp hair sizzles on the barrel": the hair's adjectives
         modals = _MODALS - {"to"} if tok.dep_ == "xcomp" else _MODALS    # "try to use ..." was chosen above
         if any(c.dep_ in ("aux", "auxpass") and c.lower_ in modals for c in tok.children):
             return False

@@ -523,3 +523,43 @@ def test_a_relation_hung_on_a_distance_is_the_actions(parse):
 ])
 def test_pumps_and_swirls_measure_the_stuff(parse, text, expected):
     assert [_core(i) for i in parse(text)] == [expected]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # how often is no second thing shaken
+    ("Drain the beans in a colander and shake it a couple of times.",
+     [("drain", ("bean",), frozenset({("in", ("colander",))})), ("shake", ("colander",), frozenset())]),
+    # a gerund behind "by" is how it is done: its object is no landmark ("by the folding corners")
+    ("Collapse the box into a flat stack by folding three flaps down to the base.",
+     [("collapse", ("box",), frozenset({("into", ("stack",))}))]),
+    ("Roll the dough into a rope by rolling it between your palms.",
+     [("roll", ("dough",), frozenset({("into", ("rope",))}))]),
+    # a noun repeated around "by" says how, no place
+    ("Lay the slices side by side on the rack.", [("lay", ("slice",), frozenset({("on", ("rack",))}))]),
+    # "into place", like "in place", is an adverb
+    ("Push the shelf into place.", [("push", ("shelf",), frozenset())]),
+    # the with-phrase behind the thing used says which one
+    ("Never use a ladder with a cracked rung.", [("use", ("ladder",), frozenset())]),
+])
+def test_phrases_of_manner_and_choice_are_no_place(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "cleaner" tagged a comparative, listed with a noun, is the cleaning stuff
+    ("Never spray water or cleaner into the keyboard.", ("spray", ("water", "cleaner"), frozenset({("into", ("keyboard",))}))),
+    # the part of a fill level is no thing acted on
+    ("Keep the tank at least a quarter full.", ("keep", ("tank",), frozenset())),
+])
+def test_objects_listed_and_fill_levels(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == [expected]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Hang a lantern at each end of the tent.", ("hang", ("lantern",), frozenset({("at", ("end",))}))),
+    ("Put the cold pack at the far end.", ("put", ("pack",), frozenset({("at", ("end",))}))),
+    # a bare "at the end" is a time
+    ("At the end, add the parsley.", ("add", ("parsley",), frozenset())),
+])
+def test_at_a_chosen_end_is_a_place(parse, text, expected):
+    assert [_core(i) for i in parse(text)] == [expected]

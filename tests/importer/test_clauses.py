@@ -255,6 +255,16 @@ def test_a_statement_about_a_thing_gives_no_command(parse, text):
     assert parse(text) == ()
 
 
+@pytest.mark.parametrize("text, verbs", [
+    ("Warm rubber stretches over the rim more easily.", []),
+    ("Wet or damp wool shrinks in a hot dryer, so dry it flat.", ["dry"]),
+    ("Dry soil crumbles; wet clay clings to the spade.", []),
+])
+def test_an_adjective_that_is_also_a_verb_before_a_bare_noun_and_a_verb_states(parse, text, verbs):
+    """"Warm/VB rubber stretches/NNS": the tagger read the subject's adjective as the command."""
+    assert [i.verb.lemma for i in parse(text)] == verbs
+
+
 def test_a_clause_saying_where_the_thing_is_keeps_its_place(parse):
     (ins,) = parse("Remove any bits of food that are stuck in the drain.")
     assert _core(ins) == ("remove", ("food",), frozenset())

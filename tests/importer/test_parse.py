@@ -95,6 +95,14 @@ def test_negation(parse):
     assert ins.negated
 
 
+@pytest.mark.parametrize("text", ["DON'T pour hot fat into the sink.", "DONT pour hot fat into the sink",
+                                  "WARNING: DON\u2019T pour hot fat into the sink."])
+def test_a_negation_in_capitals_is_a_negation(parse, text):
+    """The tokenizer splits "don't" and "dont", not "DON'T": a warning in capitals forbids too."""
+    (ins,) = parse(text)
+    assert ins.negated and ins.verb.lemma == "pour" and [o.noun.lemma for o in ins.objects] == ["fat"]
+
+
 @pytest.mark.parametrize("text", [
     "This sauce tastes even better the next day.",
     "You can use any kind of bowl.",
