@@ -352,9 +352,11 @@ def _statement(sent: Span, lex) -> bool:
             return False
         if t.tag_ == "VBZ":     # "Place pillows/VBZ on bed": pillows is mostly a noun
             # ("Heat/compound sets/VBZ grease for good": a subject the parser made a compound)
+            # (not a command the parser made the subject: "Bake/VB/nsubj the cake ..., until a
+            # toothpick ... comes/VBZ out clean")
             return lex.inflected_verb(t.lower_) and not lex.mostly_noun(lex.wn.morphy(t.lower_, "v")) \
-                and any(c.dep_ == "nsubj" and c.i < t.i or c.dep_ == "compound" and c.i == t.i - 1 == sent.start
-                        for c in t.children)
+                and any(c.dep_ == "nsubj" and c.i < t.i and not (c.tag_ == "VB" and any(g.dep_ == "dobj" for g in c.children))
+                        or c.dep_ == "compound" and c.i == t.i - 1 == sent.start for c in t.children)
         # "Place mats go/VBP under the plates": a verb agreeing with a plural subject before it
         # ("Flat screens/NNS/compound scratch/VBP easily": a plural subject the parser made a compound)
         # ("..., so they need/VBP a wash once a week": a pronoun in the third person is a subject too)

@@ -597,10 +597,12 @@ class SemanticParser:
         numbered = [c for c in verb.children if not (c.is_punct or c.dep_ == "intj")]
         if not (b.objects or b.preps or b.time) and numbered and all(c.like_num for c in numbered):
             return None     # "Step 1", "Part 2": a heading that numbers the steps
-        if any(c.dep_ == "dobj" or c.dep_ == "dative" and not any(self.lex.physical(o.noun.lemma) for o in b.objects)
+        if any(c.dep_ == "dobj" and not any(o.dep_ == "dobj" and o.i < c.i for o in verb.children)
+               or c.dep_ == "dative" and not any(self.lex.physical(o.noun.lemma) for o in b.objects)
                for c in verb.children if c.lower_ in _READER_SELF):
             # "treat yourself to a cake", "give yourself a pat on the back": the reader's own good
-            # (but "pour yourself a glass of water" pours the water)
+            # (but "pour yourself a glass of water" pours the water, and "hand out the prizes
+            # yourself" hands them out)
             return None
         span = [t for t in verb.subtree if not S.inside_clause(t, verb)]
         if b.time is None:

@@ -63,6 +63,14 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             for c in [c for c in t.children if c.i < before.i]:
                 c.head = before
             before.dep_, before.head, t.dep_ = "dobj", t.head, "oprd"
+        after = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        if t.dep_ == "dobj" and t.tag_ == "JJ" and after is not None and after.dep_ == "dobj" and after.head.i == t.head.i \
+                and after.pos_ in ("VERB", "NOUN") and lex.has_noun(after.lower_) and t.head.i < t.i:
+            # "Push each wet/JJ/dobj bead/VB/dobj onto a toothpick": the second is the noun, the first its adjective
+            for c in [c for c in t.children if c.i < t.i]:
+                c.head = after
+            t.dep_, t.head = "amod", after
+            after.pos_, after.tag_ = "NOUN", "NN"
         if t.idx in misread and t.dep_ in ("ccomp", "xcomp", "advcl", "dep") and t.head.pos_ == "VERB" \
                 and t.head.i < t.i and not any(c.dep_ == "dobj" for c in t.head.children):
             t.dep_ = "dobj"     # "Peel the garlic cloves/VBZ/ccomp": the compound is the verb's object

@@ -21,6 +21,8 @@ _CONTROL_VERBS = {"try", "remember", "forget", "continue", "start", "begin", "pr
 _BY_VERBS = {"start", "begin", "finish", "end"}     # "start by removing ...", "finish by wiping ..."
 
 
+_RUN_ON_MARKS = frozenset({"until", "when", "once", "while", "before", "after", "as"})
+
 class VerbFinder:
     """The imperative verbs of a sentence, each with whether the tagger missed it (``repaired``)."""
 
@@ -103,6 +105,12 @@ class VerbFinder:
         # behind a statement, however deep the parser hung the statement
         # (and wherever the statement hangs: "read the label/advcl<say first, some of them say ..., and take out")
         queue += [(d, d.pos_ != "VERB") for d in start.sent if d.i != start.i and S.consequence_command(d, self.lex)]
+        # "Bake/VB/nsubj the cake for 40 minutes, until a toothpick ... comes/ROOT out clean": the
+        # sentence's first word, a base verb with an object, is no subject but the command
+        # (a subordinate clause runs on into the root: "until", "when"; not "Cut/nsubj both ends/VBZ/ROOT off")
+        queue += [(d, False) for d in start.sent if d.i == start.sent.start and d.dep_ == "nsubj" and d.tag_ == "VB"
+                  and any(c.dep_ == "dobj" for c in d.children)
+                  and any(t.dep_ == "mark" and t.lower_ in _RUN_ON_MARKS for t in start.doc[d.i:d.head.i])]
         while queue:
             tok, repaired = queue.pop(0)
             if tok.i in seen:

@@ -476,3 +476,20 @@ def test_commands_the_parser_hung_below_the_statement_after_them_are_read():
         StepText("Don't tug hard: the thread snaps easily.")], require_instructions=False).steps
     assert [i.verb.lemma for i in when.instructions] == ["lift", "check"]
     assert [(i.verb.lemma, i.negated) for i in tug.instructions] == [("tug", True)]
+
+
+def test_a_command_the_parser_made_the_subject_of_a_later_clause_is_read(parse):
+    """"Bake/nsubj the pie ..., until a knife ... comes/ROOT out clean": the first word is the command."""
+    (ins,) = parse("Bake the pie for 30 minutes, until a knife pushed into the center comes out clean.")
+    assert _core(ins) == ("bake", ("pie",), frozenset()) and ins.time.value == 30
+
+
+def test_yourself_behind_the_object_hands_the_object_out(parse):
+    """"treat yourself" is the reader's own good; "hand out the menus yourself" is a command."""
+    assert [i.verb.lemma for i in parse("When the guests arrive, hand out the menus yourself.")] == ["hand"]
+    assert parse("Treat yourself to a slice of cake.") == ()
+
+
+def test_an_adjective_the_parser_made_a_second_object_describes_the_noun(parse):
+    (ins,) = parse("Push each wet bead onto a skewer.")
+    assert _core(ins) == ("push", ("bead",), frozenset({("onto", ("skewer",))}))
