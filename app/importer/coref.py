@@ -374,14 +374,14 @@ class Resolver:
     def _abstract(self, lemma: str, usual: int = 2, kinds: frozenset[str] = _ABSTRACT) -> bool:
         """WordNet's first ``usual`` senses are acts, thoughts, times or states ("a decision", "a
         while"; "a color" in three: the shade of a lamp is a thing in its third)."""
-        return all(s.lexname() in kinds for s in self.lex.wn.synsets(lemma, "n")[:usual])
+        return all(s.lexname() in kinds for s in self.lex.noun_senses(lemma)[:usual])
 
     def _kinds(self, lemma: str) -> tuple[tuple[str, ...], frozenset[str]]:
         """(ontology concepts, WordNet synsets with their hypernyms) of the word's usual physical
         senses, WordNet's first three in its order ("mug" is a face before it is a drinking mug; a
         potentiometer is no usual pot)."""
         mapping = load_mapping()
-        senses = [s for s in self.lex.wn.synsets(lemma, "n") if s.lexname() in PHYSICAL][:3]
+        senses = [s for s in self.lex.noun_senses(lemma) if s.lexname() in PHYSICAL][:3]
         concepts = (mapping.concept_for_synset(s.name(), wordnet=self.lex.wn) for s in senses)
         synsets = {h.name() for s in senses for h in [s, *s.closure(lambda x: x.hypernyms())]}
         return tuple(dict.fromkeys(c for c in concepts if c)), frozenset(synsets)

@@ -164,6 +164,10 @@ class Lexicon:
     def _noun_lemma(self, lemma: str, surface: str = "") -> str:
         """WordNet's noun lemma: spaCy's lemma, else the word as written ("clothes", whose spaCy
         lemma is the verb "clothe"), else WordNet's own morphology."""
+        plural = surface if surface in phrase_words()["counted_plurals"] else lemma
+        if plural in phrase_words()["counted_plurals"]:
+            # "leftovers": a plural WordNet lists as a word of its own, whose singular the golds write
+            return next((c for c in self.wn._morphy(plural, "n") if c != plural), plural)
         known = [f for f in (lemma, surface) if f and self.wn.lemmas(f, "n")]
         single = surface[:-1] if surface.endswith("ers") else surface
         if single.endswith("er") and single.startswith(lemma) and len(lemma) < len(single) - 1 and self.wn.lemmas(single, "n"):
@@ -190,6 +194,9 @@ class Lexicon:
         found = self.wn.morphy(surface or lemma, "n") or self.wn.morphy(lemma, "n")
         if found:
             return found
+        word = surface or lemma
+        if word.endswith("ies") and self.wn.lemmas(word[:-2], "n"):
+            return word[:-2]    # "chilies": a plural in -ies of a noun in -i, which WordNet's rules miss
         return self._split_compound(surface or lemma) or self._respelled(surface or lemma) or lemma
 
     def _first_lexname(self, word: str) -> str | None:
@@ -375,7 +382,13 @@ class Lexicon:
 
     def physical(self, lemma: str) -> bool:
         """Some noun sense of the word names a thing a robot can touch."""
-        return any(s.lexname() in PHYSICAL for s in self.wn.synsets(lemma, "n"))
+        return any(s.lexname() in PHYSICAL for s in self.noun_senses(lemma))
+
+    def noun_senses(self, lemma: str) -> list:
+        """WordNet's noun senses of the word; of a counted plural's singular, the plural's ("a
+        leftover" of the golds is what "leftovers" names: food)."""
+        plural = f"{lemma}s"
+        return self.wn.synsets(plural if plural in phrase_words()["counted_plurals"] else lemma, "n")
 
     def named_compound(self, lemma: str) -> bool:
         """A compound of two nouns that WordNet has, first in a sense the golds write joined

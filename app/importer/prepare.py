@@ -18,6 +18,8 @@ from spacy.tokens import Doc, Span
 from app.importer.lexicon import Lexicon
 
 
+# verbs whose object is the subject of a bare clause ("let the varnish set", "make it stick")
+_CLAUSE_TAKERS = frozenset({"let", "make", "have", "help", "watch", "see", "hear", "feel"})
 # "DON'T add ice", "DONT": the tokenizer splits a contraction only in lower or title case
 _CAPS_NEGATION = re.compile(r"\b(?:DON|DOESN|DIDN|CAN|WON|ISN|AREN|SHOULDN)['\u2019]?T\b")
 
@@ -63,6 +65,17 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             for c in [c for c in t.children if c.i < before.i]:
                 c.head = before
             before.dep_, before.head, t.dep_ = "dobj", t.head, "oprd"
+        if t.dep_ == "ccomp" and t.tag_ in ("VBD", "VBN") and t.lower_.endswith("ed") and t.head.pos_ == "VERB" \
+                and t.head.i < t.i and t.head.lemma_.lower() not in _CLAUSE_TAKERS \
+                and before is not None and before.dep_ == "nsubj" and before.head.i == t.i and before.pos_ == "NOUN" \
+                and not any(c.dep_ in ("dobj", "aux", "auxpass", "prep", "ccomp", "xcomp") for c in t.children) \
+                and not any(c.dep_ == "dobj" for c in t.head.children) and doc[before.left_edge.i - 1].pos_ != "ADP":
+            # "Use only the adapter/nsubj supplied/VBD/ccomp": the noun is the object, the participle says
+            # which (not "with the hood/nsubj closed": how the thing is left)
+            for c in [c for c in t.children if c.i < before.i]:
+                c.head = before
+            before.dep_, before.head = "dobj", t.head
+            t.dep_, t.head = "acl", before
         after = doc[t.i + 1] if t.i + 1 < len(doc) else None
         if t.dep_ == "dobj" and t.tag_ == "JJ" and after is not None and after.dep_ == "dobj" and after.head.i == t.head.i \
                 and after.pos_ in ("VERB", "NOUN") and lex.has_noun(after.lower_) and t.head.i < t.i:

@@ -493,3 +493,11 @@ def test_yourself_behind_the_object_hands_the_object_out(parse):
 def test_an_adjective_the_parser_made_a_second_object_describes_the_noun(parse):
     (ins,) = parse("Push each wet bead onto a skewer.")
     assert _core(ins) == ("push", ("bead",), frozenset({("onto", ("skewer",))}))
+
+
+def test_a_participle_behind_the_object_says_which_object(parse):
+    """"Use only the adapter/nsubj supplied/VBD/ccomp": the parser made a clause of a reduced relative."""
+    (ins,) = parse("Use only the adapter supplied.")
+    assert _core(ins) == ("use", ("adapter",), frozenset())
+    (ins,) = parse("Fit the bolts supplied.")
+    assert _core(ins) == ("fit", ("bolt",), frozenset())

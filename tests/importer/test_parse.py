@@ -159,6 +159,12 @@ def test_causative_let_takes_the_thing_that_changes(parse):
 def test_noun_lemma_follows_wordnet_not_the_verb(parse):
     (ins,) = parse("Fold the clothes.")
     assert [o.noun.lemma for o in ins.objects] == ["clothes"]
+    # "leftovers", a word of its own in WordNet, is the golds' "leftover", still a thing "them" can name
+    assert [[o.noun.lemma for o in i.objects] for i in parse("Wrap the leftovers and freeze them.")] == [
+        ["leftover"], ["leftover"]]
+    # a plural in -ies of a noun in -i, which WordNet's own rules miss
+    (ins,) = parse("Halve the chilies lengthwise.")
+    assert [o.noun.lemma for o in ins.objects] == ["chili"]
 
 
 def test_control_verbs_hand_over_to_the_verb_they_govern(parse):
