@@ -315,7 +315,9 @@ def _listed_amount(sent: Span) -> bool:
     list ("3/4 cup (60 g) of grated Parmesan", "1 egg, beaten"), never a command (every such line of
     the development golds is empty); an amount of time opens a command ("10 minutes later, add ...")."""
     words = [t for t in sent if not t.is_space]
-    if len(words) < 2 or not words[0].like_num or words[1].text in (".", ")", ":") or words[1].tag_ not in ("NN", "NNS", "JJ"):
+    # (an ordinal is no amount: "first thing, put the shirt in the sink")
+    if len(words) < 2 or not words[0].like_num or words[0].tag_ != "CD" and not words[0].text[0].isdigit() \
+            or words[1].text in (".", ")", ":") or words[1].tag_ not in ("NN", "NNS", "JJ"):
         return False
     unit = Q.unit_of(words[1])
     return unit is None or unit.kind != "time"

@@ -597,6 +597,16 @@ def main_after_subordinate(verb: Token) -> bool:
             and any(c.dep_ == "mark" and c.lower_ in CONDITION_MARKS for c in head.children))
 
 
+def conditioned_conjunct(verb: Token, lex) -> bool:
+    """"..., the dough is ready, and if it sinks, beat/VBD/conj it": a base verb joined to a statement,
+    with no subject and its own condition right before it behind a comma, is a command."""
+    if verb.dep_ != "conj" or verb.i < 1 or verb.doc[verb.i - 1].text != "," or not lex.is_base_verb(verb.lower_) \
+            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "aux") for c in verb.children):
+        return False
+    return any(c.dep_ == "advcl" and c.i < verb.i and any(g.dep_ == "mark" and g.lower_ in CONDITION_MARKS for g in c.children)
+               for c in verb.children)
+
+
 def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""

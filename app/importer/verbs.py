@@ -143,6 +143,7 @@ class VerbFinder:
                     elif child.dep_ in ("dep", "parataxis") and S.new_clause(child) and not narrated \
                             or (child.dep_ == "conj" and (imperative or not narrated and S.comma_splice(child))) \
                             or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
+                            or S.conditioned_conjunct(child, self.lex) \
                             or (imperative and (S.leading_command(child) or S.run_on_command(child))):
                         # (", then lay/VBD/dep them on a towel": a command's next clause, as a conjunct would be)
                         queue.extend(self._verb_like(child, imperative and child.dep_ in ("conj", "dep", "parataxis")))

@@ -501,3 +501,15 @@ def test_a_participle_behind_the_object_says_which_object(parse):
     assert _core(ins) == ("use", ("adapter",), frozenset())
     (ins,) = parse("Fit the bolts supplied.")
     assert _core(ins) == ("fit", ("bolt",), frozenset())
+
+
+def test_an_ordinal_opening_a_line_is_no_ingredient_amount(parse):
+    """"1 egg, beaten": an ingredient line; "first thing, put ...": a command (an ordinal counts no thing)."""
+    assert [i.verb.lemma for i in parse("first thing, put the towels in the washer.")] == ["put"]
+    assert parse("2 eggs, beaten with a fork") == ()
+
+
+def test_a_command_with_its_own_condition_behind_a_statement_is_read(parse):
+    """"..., the bread is/ROOT done, and if it stays dented, bake/conj it ...": the conjunct commands."""
+    found = parse("Press the loaf; if it springs back, the bread is done, and if it stays dented, bake it for five more minutes.")
+    assert [i.verb.lemma for i in found] == ["press", "bake"] and found[1].time.value == 5
