@@ -765,6 +765,22 @@ class SemanticParser:
             for q in lm.children:
                 if q.dep_ == "prep":
                     self.add_prep(b, q, ante)
+        lower = p.doc[p.i - 1] if p.i > 0 else None
+        if word == "to" and landmarks and lower is not None and lower.head.i == p.head.i and Q.number_value(lower) is not None:
+            d = Q.duration(landmarks[0])
+            if d is not None:   # "wait 30/npadvmod to/prep 45 minutes": a range of time, no goal
+                b.time = b.time or Q.quant(Q.number_value(lower), d.value, d.unit)
+                return
+            unit = Q.unit_of(landmarks[0])
+            if unit is not None and unit.kind == "amount" and not b.objects:
+                # "add 2/dobj to/prep 3 cups of water": a range of an amount, the stuff the thing acted on
+                for obj, qtoks in self.objects.build_all(landmarks[0], b, ante):
+                    q = obj.quantity and replace(obj.quantity, value=Q.number_value(lower), upper=obj.quantity.value)
+                    b.objects.append(replace(obj, quantity=q))
+                    b.quantity_tokens |= qtoks
+                    if q is not None:
+                        b.quantities.append(q)
+                return
         if word == "during" and landmarks and b.time is None:
             b.time = Q.duration(landmarks[0])   # "don't open the door during the first 30 minutes"
         if word in ("up_to", "up") and landmarks and Q.duration(landmarks[0]) is not None:

@@ -57,7 +57,8 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
                 if kind:
                     inner = next((c for c in of.children if c.dep_ in ("pobj", "pcomp")), None)
                     return lex.preposition_name("_".join(words)), coordinated(inner) if inner is not None else [], kind
-    if p.head.lower_ in NEXT_HEADS:
+    # ("close the doors to the outside": the verb "close" with its object is no "close to")
+    if p.head.lower_ in NEXT_HEADS and not (p.head.pos_ == "VERB" and any(c.dep_ == "dobj" for c in p.head.children)):
         kind = lex.complex_preposition(f"{p.head.lower_} {p.lower_}")
         if kind:
             return lex.preposition_name(f"{p.head.lower_}_{p.lower_}"), coordinated(pobj) if pobj is not None else [], kind

@@ -563,3 +563,11 @@ def test_objects_listed_and_fill_levels(parse, text, expected):
 ])
 def test_at_a_chosen_end_is_a_place(parse, text, expected):
     assert [_core(i) for i in parse(text)] == [expected]
+
+
+def test_the_verb_close_with_its_object_makes_no_close_to(parse):
+    """"close the doors to the garden": the verb is no "close to"; "put it close to the wall" is."""
+    (ins,) = parse("Close the doors to the garden.")
+    assert ins.verb.lemma == "close" and all(p.word != "close_to" for p in ins.preps)
+    (ins,) = parse("Place the lamp close to the wall.")
+    assert _core(ins) == ("place", ("lamp",), frozenset({("close_to", ("wall",))}))

@@ -66,6 +66,8 @@ def test_condition_gives_one_instruction(parse):
 @pytest.mark.parametrize("text, obj, amounts", [
     ("Add 250 ml of cream.", "cream", [(250.0, None, "milliliter")]),
     ("Add 1 to 2 tablespoons of honey.", "honey", [(1.0, 2.0, "tablespoon")]),
+    # the parser made the first number the object and the rest a phrase "to 3 cups"
+    ("Add 2 to 3 cups of water.", "water", [(2.0, 3.0, "cup")]),
     ("Stir in a pinch of salt.", "salt", [(1.0, None, "pinch")]),
     ("Crack 3 eggs into the bowl.", "egg", [(3.0, None, "piece")]),
     ("Fill the jug 3/4 full with juice.", "jug", [(0.75, None, "full")]),
@@ -80,6 +82,7 @@ def test_amounts(parse, text, obj, amounts):
 @pytest.mark.parametrize("text, duration", [
     ("Simmer the sauce for 20 minutes.", (20.0, None, "minute")),
     ("Bake the cake for 30 to 35 minutes.", (30.0, 35.0, "minute")),
+    ("Wait 30 to 45 minutes.", (30.0, 45.0, "minute")),    # ("30/npadvmod to/prep 45 minutes": no goal)
     ("Chill the dough for a couple of hours.", (2.0, None, "hour")),
 ])
 def test_durations(parse, text, duration):
