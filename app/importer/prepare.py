@@ -69,7 +69,8 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
                 and t.head.i < t.i and t.head.lemma_.lower() not in _CLAUSE_TAKERS \
                 and before is not None and before.dep_ == "nsubj" and before.head.i == t.i and before.pos_ == "NOUN" \
                 and not any(c.dep_ in ("dobj", "aux", "auxpass", "prep", "ccomp", "xcomp") for c in t.children) \
-                and not any(c.dep_ == "dobj" for c in t.head.children) and doc[before.left_edge.i - 1].pos_ != "ADP":
+                and not any(c.dep_ == "dobj" for c in t.head.children) \
+                and (before.left_edge.i == 0 or doc[before.left_edge.i - 1].pos_ != "ADP"):
             # "Use only the adapter/nsubj supplied/VBD/ccomp": the noun is the object, the participle says
             # which (not "with the hood/nsubj closed": how the thing is left)
             for c in [c for c in t.children if c.i < before.i]:
