@@ -123,6 +123,7 @@ class Lexicon:
         self.verb_lemma = functools.lru_cache(maxsize=8192)(self._verb_lemma)
         self.is_base_verb = functools.lru_cache(maxsize=8192)(self._is_base_verb)
         self.physical_compound = functools.lru_cache(maxsize=8192)(self._physical_compound)
+        self.physical = functools.lru_cache(maxsize=8192)(self._physical)
 
     def phrasal(self, lemma: str, separated: bool = True, learned: bool = True) -> bool:
         """A phrasal verb WordNet has in some physical sense ("pick up", "turn on"); "hang out"
@@ -164,8 +165,8 @@ class Lexicon:
     def _noun_lemma(self, lemma: str, surface: str = "") -> str:
         """WordNet's noun lemma: spaCy's lemma, else the word as written ("clothes", whose spaCy
         lemma is the verb "clothe"), else WordNet's own morphology."""
-        plural = surface if surface in phrase_words()["counted_plurals"] else lemma
-        if plural in phrase_words()["counted_plurals"]:
+        plural = next((w for w in (surface, lemma) if w in phrase_words()["counted_plurals"]), None)
+        if plural is not None:
             # "leftovers": a plural WordNet lists as a word of its own, whose singular the golds write
             return next((c for c in self.wn._morphy(plural, "n") if c != plural), plural)
         known = [f for f in (lemma, surface) if f and self.wn.lemmas(f, "n")]
@@ -380,7 +381,7 @@ class Lexicon:
     def has_adjective(self, word: str) -> bool:
         return bool(self.wn.synsets(word, "a") or self.wn.synsets(word, "s"))
 
-    def physical(self, lemma: str) -> bool:
+    def _physical(self, lemma: str) -> bool:
         """Some noun sense of the word names a thing a robot can touch."""
         return any(s.lexname() in PHYSICAL for s in self.noun_senses(lemma))
 
