@@ -73,7 +73,7 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None, title: 
     built: list[_Instr] = []
     ante = antecedent
     doc = prepare_doc(parser.nlp, parser.lex, main)
-    if _advice_label(doc) or not title and _title_line(main):
+    if _advice_label(doc) or not title and (_title_line(main) or _list_heading(main)):
         # "Tip: use a timer", "Ingredients: flour, eggs, milk"; "Sheet Pan Nachos": a title among the
         # steps (the how-to's own title is read for the task it names: "Set a Table")
         return StepParse((), antecedent)
@@ -662,7 +662,7 @@ def _advice_label(doc: Doc) -> bool:
 
 
 _MINOR_WORDS = frozenset({"a", "an", "the", "of", "and", "or", "to", "in", "on", "with", "for", "from", "at", "by",
-                          "your", "my", "our"})
+                          "your", "my", "our", "&"})
 
 
 def _title_line(text: str) -> bool:
@@ -670,8 +670,14 @@ def _title_line(text: str) -> bool:
     heading ("Sheet Pan Nachos", "CARE AND CLEANING OF YOUR CHANDELIER"): every such line of the
     development golds gives no command."""
     words = text.split()
-    return 2 <= len(words) <= 8 and all(w.isalpha() and (w[0].isupper() or w.lower() in _MINOR_WORDS)
+    return 2 <= len(words) <= 8 and all(w.isalpha() and w[0].isupper() or w.lower() in _MINOR_WORDS
                                         for w in (w.replace("'", "").replace("-", "") for w in words))
+
+
+def _list_heading(text: str) -> bool:
+    """A short line ending in a colon heads the list of steps below it ("Before you begin:", "Do
+    not:", "Mixing and applying:"): no such line of the development golds gives a command."""
+    return text.rstrip().endswith(":") and len(text.split()) <= 8
 
 
 _LIST_NUMBER = re.compile(r"\s*\d{1,2}[.)]\s+(?=([A-Za-z]+))")
@@ -708,7 +714,10 @@ def heading_label(doc: Doc, lex) -> int | None:
         return None
     # ("The base: pour sea water over ...": an article may open the name of the part)
     named = label[1:] if len(label) > 1 and label[0].lower_ == "the" else label
-    if any(t.pos_ in ("DET", "PRON", "ADP", "AUX", "SCONJ") or not (t.is_alpha or t.like_num) for t in named):
+    # ("Day 1, morning: dip ...", "Days 2 to 7: leave ...": a time in the schedule)
+    timed = any(t.like_num for t in named)
+    if any((t.pos_ in ("DET", "PRON", "ADP", "AUX", "SCONJ") or not (t.is_alpha or t.like_num))
+           and not (timed and t.lower_ in (",", "to", "-")) for t in named):
         return None
     if lex.is_base_verb(label[0].lower_) and label[-1].pos_ not in ("NOUN", "PROPN", "NUM"):
         return None

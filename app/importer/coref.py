@@ -44,7 +44,7 @@ _ANIMATE = ("animal.n.01", "person.n.01")
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})     # "lift that out as well": a thing in view
 SUBSETS = frozenset({"any", "some", "all"})      # "throw away any that are torn": of the things in view
 # the words ``ObjectBuilder.is_pronoun`` reads as pronouns that name several things ("one": "each one")
-PLURAL_PRONOUNS = frozenset({"them", "these", "those", "one", "ones", "both"}) | SUBSETS
+PLURAL_PRONOUNS = frozenset({"them", "these", "those", "one", "ones", "both", "each"}) | SUBSETS
 _TABLE = Path(__file__).with_name("data") / "coref.tsv"
 PLURAL_TAGS = ("NNS", "NNPS")
 _CONTAINING = {"in", "into", "inside", "to"}     # "pour the oil into the pot", "add the sugar to the tea"

@@ -48,6 +48,9 @@ class ObjectBuilder:
             return True     # "halve any very large ones": of the things in view
         if tok.tag_ != "DT":
             return False
+        if tok.lower_ == "each":
+            # "take the tools out and scrub each with steel wool": every one of the things in view
+            return tok.dep_ == "dobj" and not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
         if tok.lower_ == "both":
             # "hold both in boiling water" (not "both of them", a part of what the pronoun names)
             return not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
@@ -64,6 +67,8 @@ class ObjectBuilder:
         """A noun the tagger took for a verb where only a noun can stand: "in preheated oven/VBN",
         "with Mozzarella and Fontina cheeses/VBZ", "of fresh bedding/VBG" (but "for cooking/VBG" is
         an activity)."""
+        if tok.pos_ == "AUX" and tok.dep_ in ("dobj", "pobj") and self.lex.has_noun(tok.lower_):
+            return any(c.dep_ == "det" for c in tok.children)     # "Shake the can/MD/dobj well"
         if tok.pos_ != "VERB" or not self.lex.has_noun(tok.lower_):
             return False
         if tok.tag_ == "VBG":   # "of fresh bedding/VBG": with an article or adjective it is the noun
@@ -97,6 +102,9 @@ class ObjectBuilder:
             if head is None:
                 return None, set()
             return self.build(head, ante, depth + 1)
+        taken = _noun_taken_for_comparative(tok, self.lex)
+        if taken is not None:
+            return self.build(taken, ante, depth + 1)
         # ("cleaner": lemma "clean"; but a word WordNet lacks that is built as a noun heads its phrase:
         # "a heat protectant")
         if not self.lex.has_noun(tok.lemma_.lower()) and not self.lex.has_noun(tok.lower_) \
@@ -215,3 +223,13 @@ def _glued_head(tok: Token, lex) -> Token | None:
     took for a coordinated verb ("on the door rack/VB")."""
     nxt = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
     return nxt if nxt is not None and S.noun_taken_for_verb(nxt, lex) else None
+
+
+def _noun_taken_for_comparative(tok: Token, lex) -> Token | None:
+    """"Stand the decanter/JJR/amod upside/dobj down": a noun in -er the tagger made a comparative
+    modifying the first word of "upside down" or "inside out"; the thing is the noun."""
+    nxt = tok.doc[tok.i + 1] if tok.i + 1 < len(tok.doc) else None
+    if nxt is None or nxt.pos_ not in ("ADV", "ADP") or nxt.lower_ not in ("down", "out"):
+        return None
+    return next((c for c in tok.children if c.dep_ == "amod" and c.tag_ == "JJR" and lex.has_noun(c.lower_)
+                 and not lex.wn.synsets(c.lower_, "a") and not lex.wn.synsets(c.lower_, "s")), None)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import re
 
+from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.language import Language
 from spacy.tokens import Doc, Span
 
@@ -24,8 +25,29 @@ _CLAUSE_TAKERS = frozenset({"let", "make", "have", "help", "watch", "see", "hear
 _CAPS_NEGATION = re.compile(r"\b(?:DON|DOESN|DIDN|CAN|WON|ISN|AREN|SHOULDN)['\u2019]?T\b")
 
 
+_SHOUTED = re.compile(r"\b[A-Z]{2,}\b(?!\s*:)")
+
+
+def _unshouted(lex: Lexicon, text: str) -> str:
+    """"pour it in REALLY slowly", "it WILL stick": a function word or an adverb written in capitals
+    for emphasis is the word (the tagger makes it a name); not in a heading in capitals, nor a label
+    ("NOTE:")."""
+    words = re.findall(r"[A-Za-z]+", text)
+    if sum(w.isupper() for w in words) * 2 > len(words):
+        return text
+
+    def lower(m: re.Match) -> str:
+        word = m.group(0).lower()
+        # (a function word or an adverb; not a setting's name: "set it to LOW", "BROKEN GLASS")
+        said = word in STOP_WORDS or len(word) >= 4 and {s.pos() for s in lex.wn.synsets(word)} == {"r"}
+        return word if said else m.group(0)
+
+    return _SHOUTED.sub(lower, text)
+
+
 def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool = True) -> Doc:
     text = _CAPS_NEGATION.sub(lambda m: m.group(0).capitalize(), text)     # (same length: offsets hold)
+    text = _unshouted(lex, text)
     doc = nlp(text)
     fixed = _lowercase_initial_verbs(lex, doc) if lowercase_initial else text
     if fixed != text:
@@ -77,7 +99,42 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
                 c.head = before
             before.dep_, before.head = "dobj", t.head
             t.dep_, t.head = "acl", before
+        if _ing_noun(lex, t, before):
+            # "Make the royal/nsubj icing/VBG/ccomp", "Test the flood/dobj icing/VBG/acl": the -ing word
+            # is the noun (a food or a made thing first), the word before it its modifier
+            top = before if t.head.i == before.i else t
+            t.dep_, t.head = top.dep_, top.head if top is before else t.head
+            for c in [c for c in before.children if c.i < before.i]:
+                c.head = t
+            before.dep_, before.head = "compound" if before.pos_ in ("NOUN", "PROPN") else "amod", t
+            t.pos_, t.tag_, t.lemma_ = "NOUN", "NN", t.lower_
+            if top is t and t.dep_ == "ccomp":
+                t.dep_ = "dobj"
         after = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        verb = _verb_taken_for_conjunct(lex, t, after)
+        if verb is not None:
+            # "Tear basil over the salad and scatter/NN/conj grated/VBD Parmesan/dobj on top": the
+            # conjunct is a second command, the participle an adjective of its object
+            thing = next(c for c in after.children if c.dep_ == "dobj")
+            if t.dep_ == "nsubj":     # ("and scatter/NN/nsubj grated/VBD/ROOT Romano"): the verb takes the participle's place
+                dep, head = after.dep_, after.head
+                for c in [c for c in after.children if c.i not in (thing.i, t.i)]:
+                    c.head = t
+                t.dep_, t.head = dep, t if dep == "ROOT" else head
+            else:
+                for c in [c for c in after.children if c.i > thing.i]:
+                    c.head = t
+                t.dep_, t.head = "conj", verb
+            thing.dep_, thing.head = "dobj", t
+            after.dep_, after.head = "amod", thing
+            t.pos_, t.tag_, t.lemma_ = "VERB", "VB", t.lower_
+        noun = _noun_after_adjectives(t)
+        if noun is not None:
+            # "Spray a light/JJ/dobj, even mist/appos on ...": the noun after the listed adjectives is the object
+            for c in [c for c in t.children if c.i < t.i]:
+                c.head = noun
+            noun.dep_, noun.head = "dobj", t.head
+            t.dep_, t.head = "amod", noun
         if t.dep_ == "dobj" and t.tag_ == "JJ" and after is not None and after.dep_ == "dobj" and after.head.i == t.head.i \
                 and after.pos_ in ("VERB", "NOUN") and lex.has_noun(after.lower_) and t.head.i < t.i:
             # "Push each wet/JJ/dobj bead/VB/dobj onto a toothpick": the second is the noun, the first its adjective
@@ -151,7 +208,63 @@ def _lowercase_initial_verbs(lex: Lexicon, doc: Doc) -> str:
     return "".join(chars)
 
 
+def _verb_taken_for_conjunct(lex: Lexicon, t, after):
+    """The command whose verb the parser joined to a landmark ("over the salad and scatter/NN/conj
+    grated/VBD Parmesan") or made the subject of the participle after it ("scatter/NN/nsubj
+    grated/VBD Romano"): a bare base-form verb after "and", then a participle with the object."""
+    if not (t.dep_ == "conj" and t.head.dep_ == "pobj" or t.dep_ == "nsubj" and after is not None and t.head.i == after.i) \
+            or t.tag_ not in ("NN", "NNP") or list(t.children) \
+            or after is None or after.tag_ not in ("VBD", "VBN") or not lex.is_base_verb(t.lower_) \
+            or t.i == 0 or t.doc[t.i - 1].lower_ not in ("and", "then") \
+            or not any(c.dep_ == "dobj" for c in after.children):
+        return None
+    return next((a for a in t.ancestors if a.pos_ == "VERB"), None)
+
+
+def _noun_after_adjectives(t):
+    """The noun of "a light/JJ/dobj, even mist/appos": a comma, adverbs or adjectives, then a noun the
+    parser set beside the adjective it took for the object."""
+    if t.dep_ != "dobj" or t.tag_ != "JJ" or t.i + 2 >= len(t.doc) or t.doc[t.i + 1].text != ",":
+        return None
+    for w in t.doc[t.i + 2: t.i + 5]:
+        if w.pos_ in ("NOUN", "PROPN"):
+            return w if w.dep_ == "appos" and w.head.i in (t.i, t.head.i) else None
+        if w.pos_ not in ("ADJ", "ADV") and w.text != ",":
+            return None
+    return None
+
+
+def _ing_noun(lex: Lexicon, t, before) -> bool:
+    """An -ing word the parser made a verb though it names a thing after a determiner and a
+    modifier: "the royal icing", "the pie filling" (not "the water boiling": a boiling is an act)."""
+    if not (t.tag_ == "VBG" or t.tag_ == "NN" and t.dep_ == "ccomp") or not t.lower_.endswith("ing") or lex.wn.morphy(t.lower_, "v") in (None, t.lower_) or before is None or t.dep_ not in ("ccomp", "acl", "xcomp", "dep") \
+            or before.tag_ not in ("NN", "JJ", "NNP") or before.dep_ not in ("nsubj", "dobj", "pobj") \
+            or not (before.head.i == t.i and t.dep_ == "ccomp" or t.head.i == before.i and t.dep_ != "ccomp"):
+        return False
+    if not any(c.dep_ == "det" for c in before.children) or any(
+            c.dep_ in ("dobj", "aux", "neg", "nsubj", "advmod", "prt", "acomp", "npadvmod") and c.i > t.i for c in t.children):
+        return False
+    return any(s.lexname() in ("noun.food", "noun.artifact", "noun.substance") for s in lex.wn.synsets(t.lower_, "n")[:2])
+
+
+def _stuff_of(lex: Lexicon, span: Span) -> bool:
+    """"cream of tartar", "bicarbonate of soda", "oil of cloves": a stuff WordNet names with "of"
+    (not a shape of the stuff: "a loaf of bread" is bread, a loaf being a kind of bread)."""
+    if not (span[0].is_alpha and span[2].is_alpha and span[0].pos_ in ("NOUN", "PROPN") and span[2].pos_ in ("NOUN", "PROPN")):
+        return False
+    form = next((f for f in (_joined(span), _written(span)) if lex.wn.synsets(f, "n")), "")
+    stuff = ("noun.substance", "noun.food")
+    whole = lex.wn.synsets(form, "n")[:1]
+    first = [s for s in lex.wn.synsets(span[0].lemma_.lower(), "n") if s.lexname() in stuff]
+    if not (whole and first and lex.physical_compound(form) and whole[0].lexname() in stuff):
+        return False
+    kinds = set(lex.wn.synsets(span[2].lemma_.lower(), "n"))
+    return not any(kinds & set(f.closure(lambda s: s.hypernyms())) for f in first)
+
+
 def _is_compound(lex: Lexicon, span: Span) -> bool:
+    if len(span) == 3 and span[1].lower_ == "of" and not span[1].is_sent_start:
+        return _stuff_of(lex, span)
     if not all(t.is_alpha for t in span) or span[-1].pos_ in ("DET", "ADP", "PRON", "CCONJ", "PART"):
         return False
     after = next((t for t in span.doc[span.end:] if t.pos_ != "ADV"), None)

@@ -111,6 +111,12 @@ class VerbFinder:
         queue += [(d, False) for d in start.sent if d.i == start.sent.start and d.dep_ == "nsubj" and d.tag_ == "VB"
                   and any(c.dep_ == "dobj" for c in d.children)
                   and any(t.dep_ == "mark" and t.lower_ in _RUN_ON_MARKS for t in start.doc[d.i:d.head.i])]
+        # "Peel/NN/nsubj and core/conj the apples, cut/ROOT them ...": a first word coordinated with a
+        # command that has an object, before a comma splice, is a command sharing that object
+        queue += [(d, True) for d in start.sent if d.i == start.sent.start and d.dep_ == "nsubj"
+                  and d.tag_ in ("NN", "NNP", "VB") and self.lex.is_base_verb(d.lower_)
+                  and any(c.dep_ == "conj" and c.tag_ == "VB" and any(o.dep_ == "dobj" for o in c.children)
+                          and any(t.text == "," for t in start.doc[c.right_edge.i: d.head.i]) for c in d.children)]
         while queue:
             tok, repaired = queue.pop(0)
             if tok.i in seen:

@@ -1,0 +1,113 @@
+"""Words the small spaCy model misreads in how-to text: a stuff WordNet names with "of", an -ing noun
+taken for a verb, a noun taken for a modal or a comparative, an adjective taken for the object, a
+verb joined to a landmark, a first word taken for a subject, a word written in capitals, and
+lines that head a list or a day of a schedule.  Real spaCy, real WordNet; the sentences are
+written for these tests (none is from a gold file)."""
+from __future__ import annotations
+
+import pytest
+
+from .conftest import core as _core
+
+
+def _nouns(ins):
+    return [o.noun.lemma for o in ins.objects] + [o.noun.lemma for p in ins.preps for o in p.objects]
+
+
+@pytest.mark.parametrize("text, lemmas", [
+    ("Whisk the whites with the cream of tartar and a pinch of salt.", ["white", "cream_of_tartar", "salt"]),
+    ("Dissolve the bicarbonate of soda in warm water.", ["bicarbonate_of_soda", "water"]),
+])
+def test_a_stuff_wordnet_names_with_of_is_one_word(parse, text, lemmas):
+    """"cream of tartar" is a leavening salt, not cream; its "and" still lists the next thing."""
+    (ins,) = parse(text)
+    assert _nouns(ins) == lemmas
+
+
+def test_a_shape_of_a_stuff_is_not_joined_with_it(parse):
+    """"a loaf of bread" is WordNet's loaf_of_bread too, but a loaf is a kind of bread: no compound."""
+    (ins,) = parse("Cut a loaf of bread into thick slices.")
+    assert "loaf_of_bread" not in _nouns(ins)
+
+
+@pytest.mark.parametrize("text, thing", [
+    ("1. Make the chocolate frosting. Beat the butter until pale.", "frosting"),
+    ("Check the flood icing by dragging a knife through it.", "icing"),
+])
+def test_an_ing_noun_read_as_a_verb_is_the_thing_acted_on(parse, text, thing):
+    first = parse(text)[0]
+    assert [o.noun.lemma for o in first.objects] == [thing]
+
+
+def test_a_participle_with_an_adverb_stays_a_participle(parse):
+    """"a spot facing away from the wind": facing is how the spot lies, no facing of a garment."""
+    (ins,) = parse("Choose a sheltered spot facing away from the wind.")
+    assert [o.noun.lemma for o in ins.objects] == ["spot"]
+
+
+def test_a_noun_the_tagger_took_for_a_modal_is_the_object(parse):
+    shake, hold = parse("Shake the can hard and hold it upright.")
+    assert _core(shake) == ("shake", ("can",), frozenset())
+    assert [o.noun.lemma for o in hold.objects] == ["can"]
+
+
+def test_listed_adjectives_before_a_comma_do_not_hide_the_noun(parse):
+    """"a light, even mist": the parser made "light" the object and the mist an apposition."""
+    (ins,) = parse("Spray a light, even mist over the leaves.")
+    assert _core(ins) == ("spray", ("mist",), frozenset({("over", ("leaf",))}))
+
+
+def test_each_alone_names_the_things_just_handled(parse):
+    take, scrub = parse("Take the jars out of the water and dry each with a towel.")
+    assert [o.noun.lemma for o in scrub.objects] == ["jar"] and scrub.objects[0].coref
+
+
+@pytest.mark.parametrize("text, thing", [
+    ("Tear some parsley over the salad and scatter grated Romano on top.", "romano"),    # scatter/NN/nsubj
+    ("Tear some basil over the salad and scatter toasted pine nuts on top.", "pine_nut"),
+])
+def test_a_verb_the_parser_made_a_noun_before_a_participle_is_the_next_command(parse, text, thing):
+    """"and scatter/NN grated/VBD Romano": scatter is a command, grated the cheese's."""
+    tear, scatter = parse(text)
+    assert _core(tear)[2] == frozenset({("over", ("salad",))})
+    assert (scatter.verb.lemma, [o.noun.lemma for o in scatter.objects]) == ("scatter", [thing])
+
+
+def test_a_noun_in_er_before_upside_down_is_the_thing_turned(parse):
+    (ins,) = parse("Stand the decanter upside down on a rack.")
+    assert [o.noun.lemma for o in ins.objects] == ["decanter"]
+
+
+@pytest.mark.parametrize("text, fruit", [
+    ("Peel and core the quinces, cut them into thin slices and toss them in a bowl with the sugar, the nutmeg "
+     "and the currants.", "quince"),
+    ("Peel and core the apples, cut them into chunks and toss them in a pan with the butter, the sugar and the "
+     "raisins.", "apple"),
+])
+def test_a_first_word_taken_for_a_subject_before_a_comma_splice_is_a_command(parse, text, fruit):
+    """"Peel/NN/nsubj and core the quinces, cut/ROOT them": the first two commands share the fruit."""
+    found = [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in parse(text)]
+    assert found[:3] == [("peel", (fruit,)), ("core", (fruit,)), ("cut", (fruit,))]
+
+
+@pytest.mark.parametrize("text", ["pour the cream in REALLY slowly while you whisk",
+                                  "now pour the warm milk into the eggs REALLY slowly while you whisk, it splutters"])
+def test_an_adverb_in_capitals_is_no_thing(parse, text):
+    (ins,) = parse(text)
+    assert "really" not in _nouns(ins)
+
+
+def test_a_setting_in_capitals_keeps_its_name(parse):
+    (ins,) = parse("Set the cooker to LOW.")
+    assert [o.noun.lemma for p in ins.preps for o in p.objects] == ["low"]
+
+
+@pytest.mark.parametrize("line", ["Before you begin:", "What to avoid:", "Cleaning the filter:"])
+def test_a_short_line_ending_in_a_colon_heads_a_list_and_is_no_command(parse, line):
+    assert parse(line) == ()
+
+
+@pytest.mark.parametrize("text", ["Day 2, evening: Stir the jam and skim off the foam.",
+                                  "Weeks 3 to 4: Stir the jam and skim off the foam."])
+def test_a_day_of_a_schedule_before_a_colon_is_a_label(parse, text):
+    assert [i.verb.lemma for i in parse(text)] == ["stir", "skim_off"]
