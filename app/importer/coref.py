@@ -260,6 +260,9 @@ class Resolver:
             and not (c.role in _NAMED | {"landmark"} and self._abstract(o.noun.lemma, 2, _UNTOUCHABLE))
             or not self.lex.has_noun(o.noun.lemma)
             or c.role in ("object", "member") and not self._abstract(o.noun.lemma) for o in c.objs)]
+        # (nor a setting turned up or down: "turn the heat down and let it simmer" is no heat simmering)
+        found = [c for c in found if not (c.role in ("object", "member") and any(
+            self.lex.has_noun(o.noun.lemma) and self._abstract(o.noun.lemma, 2, _UNTOUCHABLE) for o in c.objs))]
         return sorted(found, key=lambda c: c.age)
 
     def _named_by(self, instrs: list[_Instr]) -> list[Candidate]:

@@ -475,7 +475,9 @@ class SemanticParser:
                                                        and not any(d.lower_ == "the" for d in c.children) for c in pobjs)) \
                         or (p.lower_ == "of" and "_" in lemma and self.lex.has_verb(phrasal)) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
-                        or (p.lower_ == "in" and p.i == verb.i + 1 and stuff) or coat:
+                        or (p.lower_ == "in" and p.i == verb.i + 1 and stuff) or coat \
+                        or (p.lower_ == "in" and p.i == verb.i + 1 and lemma in phrase_words()["pours_in"] and pobjs
+                            and not any(self.lex.is_container(c.lemma_.lower()) or self.lex.place_noun(c.lemma_.lower()) for c in pobjs)):
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a
                     # food is no place); "dry off the glasses" (behind a verb that is no motion)
                     if p.lower_ in _ABOUT:

@@ -111,3 +111,19 @@ def test_a_short_line_ending_in_a_colon_heads_a_list_and_is_no_command(parse, li
                                   "Weeks 3 to 4: Stir the jam and skim off the foam."])
 def test_a_day_of_a_schedule_before_a_colon_is_a_label(parse, text):
     assert [i.verb.lemma for i in parse(text)] == ["stir", "skim_off"]
+
+
+@pytest.mark.parametrize("text, stuff", [("Pour in boiling water to cover the eggs.", "water"),
+                                         ("Add the lentils, pour in the stock and stir.", "stock")])
+def test_in_right_behind_pour_before_no_container_is_its_particle(parse, text, stuff):
+    """"pour in the stock" pours the stock in; "pour the batter in the pan" has a place."""
+    pour = next(i for i in parse(text) if i.verb.lemma == "pour")
+    assert _core(pour) == ("pour", (stuff,), frozenset())
+    (batter,) = parse("Pour the batter in the pan.")
+    assert _core(batter) == ("pour", ("batter",), frozenset({("in", ("pan",))}))
+
+
+def test_a_setting_turned_down_is_no_referent(parse):
+    """"turn the heat down and let it cook": the pot's contents cook, not the heat."""
+    *_, let = parse("Cover the pot, turn the heat down and let it cook for an hour.")
+    assert [o.noun.lemma for o in let.objects] != ["heat"] and let.objects[0].coref
