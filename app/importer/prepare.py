@@ -81,8 +81,9 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             t.dep_, before.dep_, before.head = "dobj", "amod", t
             for c in [c for c in before.children if c.dep_ == "det"]:
                 c.head = t
-        if t.dep_ == "dobj" and t.tag_ == "JJ" and before is not None and before.head.i == t.i \
-                and before.dep_ in ("amod", "compound") and before.tag_ in ("NN", "NNS") and lex.physical(before.lemma_.lower()):
+        if t.dep_ == "dobj" and before is not None and before.head.i == t.i and before.dep_ in ("amod", "compound") \
+                and (t.tag_ == "JJ" and before.tag_ in ("NN", "NNS") and lex.physical(before.lemma_.lower())
+                     or _noun_taken_for_adjective(lex, before, t)):
             # "Lay the loom/amod flat/JJ/dobj on the table": the noun is the object, the adjective how it lies
             for c in [c for c in t.children if c.i < before.i]:
                 c.head = before
@@ -111,6 +112,10 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             if top is t and t.dep_ == "ccomp":
                 t.dep_ = "dobj"
         after = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        verb = _bare_verb_taken_for_conjunct(lex, t, after)
+        if verb is not None:
+            # "into the bowl and press/NN/conj again until ...": a command with no object of its own
+            t.dep_, t.head, t.pos_, t.tag_, t.lemma_ = "conj", verb, "VERB", "VB", t.lower_
         verb = _verb_taken_for_conjunct(lex, t, after)
         if verb is not None:
             # "Tear basil over the salad and scatter/NN/conj grated/VBD Parmesan/dobj on top": the
@@ -219,6 +224,24 @@ def _verb_taken_for_conjunct(lex: Lexicon, t, after):
             or not any(c.dep_ == "dobj" for c in after.children):
         return None
     return next((a for a in t.ancestors if a.pos_ == "VERB"), None)
+
+
+def _bare_verb_taken_for_conjunct(lex: Lexicon, t, after):
+    """A verb more than a noun (and no food) behind "and" that the parser joined to a landmark,
+    followed by an adverb or a subordinator ("... into the bowl and press/NN again")."""
+    if t.dep_ != "conj" or t.tag_ != "NN" or t.head.dep_ != "pobj" or list(t.children) or t.i == 0 \
+            or t.doc[t.i - 1].lower_ not in ("and", "then") or lex.mostly_noun(t.lower_) or not lex.is_base_verb(t.lower_) \
+            or lex.edible_or_stuff(t.lower_) or after is None or not (after.pos_ == "ADV" or after.dep_ == "mark"):
+        return None
+    return next((a for a in t.ancestors if a.pos_ == "VERB"), None)
+
+
+def _noun_taken_for_adjective(lex: Lexicon, before, t) -> bool:
+    """"Lay a dishcloth/JJ/amod flat/NN/dobj on the table": a thing WordNet has no adjective for,
+    tagged as one, before a word that is an adjective too (how the thing is laid)."""
+    word = before.lower_
+    return before.tag_ == "JJ" and t.tag_ == "NN" and lex.physical(word) and not lex.wn.synsets(word, "a") \
+        and not lex.wn.synsets(word, "s") and bool(lex.wn.synsets(t.lower_, "a") or lex.wn.synsets(t.lower_, "s"))
 
 
 def _noun_after_adjectives(t):

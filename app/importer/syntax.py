@@ -931,9 +931,11 @@ def plural_taken_for_verb(tok: Token, lex) -> bool:
         return tok.head.tag_ == "VB" and subject.left_edge.i in (tok.head.i + 1, tok.head.i + 2) \
             and all(t.dep_ in ("det", "amod", "compound", "nummod", "poss") for t in tok.doc[tok.head.i + 1:subject.i]) \
             and not any(c.dep_ in ("aux", "mark", "neg") for c in tok.children)
-    # (not a verb with its predicate: "until the top puffs and the middle feels/VBZ/conj soft/acomp")
-    return tok.doc[subject.left_edge.i - 1].pos_ == "CCONJ" and not any(c.dep_ in ("acomp", "attr", "oprd")
-                                                                         for c in tok.children)
+    # (not a verb with its predicate: "until the top puffs and the middle feels/VBZ/conj soft/acomp", nor
+    # with a particle: "or the oil cools/VBZ down"; nor the consequence behind ", or": "or the filling runs out")
+    joint = tok.doc[subject.left_edge.i - 1]
+    return joint.pos_ == "CCONJ" and not any(c.dep_ in ("acomp", "attr", "oprd", "prt") for c in tok.children) \
+        and not (joint.lower_ == "or" and joint.i > 0 and tok.doc[joint.i - 1].text == ",")
 
 
 

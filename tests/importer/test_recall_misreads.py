@@ -127,3 +127,24 @@ def test_a_setting_turned_down_is_no_referent(parse):
     """"turn the heat down and let it cook": the pot's contents cook, not the heat."""
     *_, let = parse("Cover the pot, turn the heat down and let it cook for an hour.")
     assert [o.noun.lemma for o in let.objects] != ["heat"] and let.objects[0].coref
+
+
+@pytest.mark.parametrize("text, things", [
+    ("Don't overfill the pan, or the fat spits out and the bacon burns.", ("pan",)),
+    ("Don't fill the jar to the top, or the lid pops off.", ("jar",)),
+])
+def test_the_verb_of_a_consequence_behind_or_is_no_plural_object(parse, text, things):
+    """", or the fat spits/VBZ out": what happens otherwise, no "spits" acted on."""
+    (ins,) = parse(text)
+    assert tuple(o.noun.lemma for o in ins.objects) == things and ins.negated
+
+
+def test_a_thing_tagged_as_an_adjective_before_how_it_lies_is_the_object(parse):
+    (ins,) = parse("Lay a dishcloth flat on the counter.")
+    assert _core(ins) == ("lay", ("dishcloth",), frozenset({("on", ("counter",))}))
+
+
+def test_a_verb_joined_to_a_landmark_before_an_adverb_is_a_command(parse):
+    """"into the jug and press/NN again": a second command, no second landmark."""
+    squeeze, press = parse("Squeeze the juice out of the cloth into the jug and press again until no more juice comes out.")
+    assert ("into", ("jug",)) in _core(squeeze)[2] and press.verb.lemma == "press"
