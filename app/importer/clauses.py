@@ -204,8 +204,11 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         return ante     # "Why not add a little honey?": a question suggests, it does not command
     first = next((t for t in sent if t.pos_ not in _OPENERS), None)
     if first is not None and first.lower_ in NARRATORS and first.dep_ in ("nsubj", "nsubjpass") \
-            and not S.consequence_root(sent.root):
-        return ante     # "I walk to the bedroom, then find the computer": a narrative, every verb is told
+            and not S.consequence_root(sent.root) and not (first.lower_ == "you" and any(
+                S.consequence_command(d, parser.lex) and d.head.i == first.head.i for d in sent)):
+        # "I walk to the bedroom, then find the computer": a narrative, every verb is told (but "you
+        # don't need to peel them, but scrub the skins": the command behind the advice to the reader)
+        return ante
     if first is not None and _described_subject(first):
         return ante     # "Batter that sticks to the iron burns ...": a statement about a thing
     if _listed_amount(sent) or _spec_list(sent):
@@ -339,8 +342,9 @@ def _described_subject(first: Token) -> bool:
     sticks ...", "Grease which sits ..."): a statement about that thing, whatever the tagger made
     of the noun (a command puts its object behind the verb: "Remove anything that sticks")."""
     doc = first.doc
-    if first.i + 2 >= len(doc) or doc[first.i + 1].lower_ not in ("that", "which"):
-        return False
+    if first.i + 2 >= len(doc) or doc[first.i + 1].lower_ not in ("that", "which") \
+            or first.pos_ in ("SCONJ", "ADP", "DET", "PRON", "AUX", "PART") or first.dep_ == "mark":
+        return False    # (not "If that fails, spray ...": a condition)
     verb = doc[first.i + 2]
     return verb.tag_ in ("VBZ", "VBD") and verb.lower_ != verb.lemma_.lower()
 

@@ -464,6 +464,9 @@ class SemanticParser:
                 # "stir in the cheese", "stir in a little more sugar", not "soak in water"
                 stuff = bool(pobjs) and all(self._food_or_stuff(c) and any(
                     d.lower_ in _SOME_STUFF for d in c.subtree if d.i < c.i) for c in pobjs)
+                # ("spray on more oil": some more of a stuff; not "walk on the board", a place)
+                some_stuff = bool(pobjs) and all(self._food_or_stuff(c) and any(
+                    d.lower_ in _SOME_STUFF - {"the"} for d in c.subtree if d.i < c.i) for c in pobjs)
                 # "brush on a coat of varnish": an amount of stuff right behind is what goes on
                 coat = p.lower_ == "on" and p.i == verb.i + 1 and bool(pobjs) and all(S.content(c).i != c.i for c in pobjs)
                 if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal)) or (
@@ -476,6 +479,7 @@ class SemanticParser:
                         or (p.lower_ == "of" and "_" in lemma and self.lex.has_verb(phrasal)) \
                         or (p.lower_ in _BARE_PARTICLES and p.i == verb.i + 1 and not self.lex.moves_itself(lemma)) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and stuff) or coat \
+                        or (p.lower_ == "on" and p.i == verb.i + 1 and some_stuff) \
                         or (p.lower_ == "in" and p.i == verb.i + 1 and lemma in phrase_words()["pours_in"] and pobjs
                             and not any(self.lex.is_container(c.lemma_.lower()) or self.lex.place_noun(c.lemma_.lower()) for c in pobjs)):
                     # "turn on the stove"; "stir in a pinch of salt", "beat in the eggs" (an amount, a

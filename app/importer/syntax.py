@@ -814,6 +814,10 @@ def noun_taken_for_verb(tok: Token, lex) -> bool:
         # "Remove the glass turntable/JJ/oprd", "Fill the water reservoir/JJ/conj with water": no
         # adjective to WordNet, so the head of the phrase (its phrases are the verb's)
         return lex.has_noun(tok.lower_) and not lex.has_adjective(tok.lower_)
+    if tok.dep_ == "ROOT" and tok.tag_ == "VBZ" and tok.i > 0 and tok.doc[tok.i - 1].dep_ == "dobj" \
+            and all(c.dep_ in ("csubj", "punct") for c in tok.children):
+        # ("..., then pick out the bay/dobj stems/VBZ/ROOT.": the last noun, made the verb of the sentence)
+        return lex.has_noun(tok.lower_) and lex.wn.morphy(tok.lower_, "n") != tok.lower_
     # ("8 fresh mint/conj leaves/VBZ/conj into a pitcher": a plural noun, its phrase the verb's)
     return tok.dep_ == "conj" and tok.pos_ == "VERB" and tok.i > 0 and lex.has_noun(tok.lower_) \
         and tok.doc[tok.i - 1].pos_ in ("NOUN", "PROPN") and (not list(tok.children) or tok.tag_ == "VBZ" and all(

@@ -35,6 +35,12 @@ class VerbFinder:
         root = sent.root
         if root.pos_ not in ("VERB", "AUX") and self.lex.is_base_verb(root.lower_) and any(c.dep_ == "dobj" for c in root.children):
             return root, None, True     # "once it boils, lower/JJR the eggs ...": only a verb takes an object
+        if root.tag_ == "VBZ" and self.lex.has_noun(root.lower_) and self.lex.wn.morphy(root.lower_, "n") != root.lower_:
+            # "Add the kernels ..., then pick out the thyme stems/VBZ/ROOT": the last noun the parser made
+            # the verb of a sentence whose commands are its clausal subject
+            command = next((c for c in root.children if c.dep_ == "csubj" and c.tag_ == "VB" and c.i == sent.start), None)
+            if command is not None:
+                return command, None, False
         first = next((t for t in sent if t.is_alpha and t.pos_ not in ("ADV", "CCONJ", "INTJ")
                       or self.lex.verb_taken_for_adverb(t)), None)
         if first is not None and first.pos_ == "AUX" and first.lower_ == "do" and first.dep_ == "aux" \

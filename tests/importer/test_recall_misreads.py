@@ -148,3 +148,29 @@ def test_a_verb_joined_to_a_landmark_before_an_adverb_is_a_command(parse):
     """"into the jug and press/NN again": a second command, no second landmark."""
     squeeze, press = parse("Squeeze the juice out of the cloth into the jug and press again until no more juice comes out.")
     assert ("into", ("jug",)) in _core(squeeze)[2] and press.verb.lemma == "press"
+
+
+def test_a_condition_on_that_is_no_statement_about_a_thing(parse):
+    """"If that fails, rub ...": not "Batter that sticks ...", a thing described."""
+    (ins,) = parse("If that fails, rub a little more wax on it.")
+    assert ins.verb.lemma == "rub" and [o.noun.lemma for o in ins.objects] == ["wax"]
+
+
+def test_a_command_behind_advice_to_the_reader_is_kept(parse):
+    (ins,) = parse("You don't need to rinse the jar, but wipe the rim with a damp cloth.")
+    assert _core(ins) == ("wipe", ("rim",), frozenset({("with", ("cloth",))}))
+
+
+def test_commands_under_a_last_noun_read_as_the_verb_are_kept(parse):
+    """"... pick out the thyme stems/VBZ/ROOT": the commands were the root's clausal subject."""
+    found = [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in
+             parse("Add the kernels and simmer for 5 minutes more, then take the pot off the heat and pick out the thyme stems.")]
+    assert ("take", ("pot",)) in found and ("pick", ("stem",)) in found
+
+
+def test_on_right_behind_the_verb_before_more_of_a_stuff_is_its_particle(parse):
+    """"spray on more oil" sprays the oil; "walk on the grass" has a place."""
+    spray, leave = parse("If that fails, spray on more oil and leave the bolt overnight.")
+    assert _core(spray) == ("spray", ("oil",), frozenset())
+    (walk,) = parse("Walk on the grass barefoot.")
+    assert _core(walk) == ("walk", (), frozenset({("on", ("grass",))}))
