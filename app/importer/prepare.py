@@ -1,12 +1,19 @@
 """Preparing a step's spaCy document before the semantic parse.
 
-Two repairs of the small model's habits on imperatives, both meaning-preserving:
+Repairs of the small model's habits on imperatives, all meaning-preserving (same text length, so every
+character offset still points into the original text):
 
+* a word in capitals for emphasis ("REALLY", "WILL") is lower-cased when it is a function word or
+  an adverb;
 * a capitalized sentence-initial verb is often tagged as a name ("Sear/NNP the steaks"): when WordNet
-  knows the word as a verb in its base form, it is lower-cased and the text parsed again (same length,
-  so every character offset still points into the original text);
-* WordNet noun compounds are merged into one token (place mat, frying pan, olive oil) when the
-  compound names a physical thing -- so "cold water" (WordNet: an unenthusiastic response) stays water.
+  knows the word as a verb in its base form, it is lower-cased and the text parsed again;
+* WordNet noun compounds are merged into one token (place mat, frying pan, olive oil, cream of
+  tartar) when the compound names a physical thing -- so "cold water" (WordNet: an unenthusiastic
+  response) stays water;
+* words the parser attached wrongly are re-attached: a noun it made a modifier, a verb or an
+  adjective ("the royal icing/VBG", "a dishcloth/JJ flat"), an adjective it made the object ("a
+  light/JJ, even mist"), a command verb it joined to a landmark ("over the salad and scatter/NN
+  grated Romano").
 """
 from __future__ import annotations
 
