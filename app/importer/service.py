@@ -19,6 +19,9 @@ from app.importer.parse import DEFAULT_MODEL, SemanticParser, load_pipeline
 from app.importer.types import FormalHowTo, ImportedStep, ImportFailure, Instr, Obj
 
 
+_PUTTING = "PuttingSomethingSomewhere"     # an action that needs a goal
+
+
 @dataclass(frozen=True)
 class StepText:
     text: str
@@ -80,6 +83,11 @@ class Importer:
         # food; nor for a narrower action, which is the objects' and goals' to call for -- unless the
         # sense has no concept of its own and the broader one is a hypernym's)
         if usual is None or usual in mapped or not self.ontology.has_class(usual) or mapped and self.ontology.is_a(usual, refined):
+            return refined
+        # (nor a putting where nothing says where: "tip the bottle slightly" tilts it, "tip the rice
+        # into the pot" puts it there)
+        if usual == _PUTTING and not self.ontology.is_a(refined, _PUTTING) and not any(
+                getattr(self.ontology.preposition(p.word), "kind", None) in ("goal", "destination") for p in ins.preps):
             return refined
         return usual
 
