@@ -462,11 +462,11 @@ class SemanticParser:
                 measured = any(Q.unit_of(c) or Q.glued(c) for c in pobjs)
                 amount = measured or any(Q.count_of(c) for c in pobjs)
                 # "stir in the cheese", "stir in a little more sugar", not "soak in water"
-                stuff = bool(pobjs) and all(self._food_or_stuff(c) and any(
-                    d.lower_ in _SOME_STUFF for d in c.subtree if d.i < c.i) for c in pobjs)
+                said = [{d.lower_ for d in c.subtree if d.i < c.i} & _SOME_STUFF if self._food_or_stuff(c) else set()
+                        for c in pobjs]
+                stuff = bool(pobjs) and all(said)
                 # ("spray on more oil": some more of a stuff; not "walk on the board", a place)
-                some_stuff = bool(pobjs) and all(self._food_or_stuff(c) and any(
-                    d.lower_ in _SOME_STUFF - {"the"} for d in c.subtree if d.i < c.i) for c in pobjs)
+                some_stuff = bool(pobjs) and all(w - {"the"} for w in said)
                 # "brush on a coat of varnish": an amount of stuff right behind is what goes on
                 coat = p.lower_ == "on" and p.i == verb.i + 1 and bool(pobjs) and all(S.content(c).i != c.i for c in pobjs)
                 if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal)) or (
