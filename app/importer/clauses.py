@@ -33,6 +33,7 @@ from app.importer import syntax as S
 from app.importer.lexicon import PHYSICAL, read_words
 from app.importer.verbs import NARRATORS
 from app.importer.articles import Articled, articled
+from app.importer.coref import FILLING
 from app.importer.prepare import prepare_doc
 
 if TYPE_CHECKING:
@@ -120,12 +121,25 @@ def _resolve_summary_forward(built: list[_Instr], lex) -> None:
         if len(pronouns) != 1 or not (len(b.objects) == 1 and b.objects[0].coref):
             continue
         plural = pronouns[0].lower_ == "them"
-        # (a thing that has a shape of its own: "slide it between two teeth. Use a slow motion" is no
-        # motion slid, "fill it with soil. Shovel in the topsoil" no topsoil filled)
+        # (a thing: "slide it between two teeth. Use a slow motion" is no motion slid; and one with a
+        # shape of its own where the summary fills it: "fill it with soil. Shovel in the topsoil" fills
+        # no topsoil, while "Let it rise. Put the dough in a bowl" lets the dough rise)
+        # (a stuff only when the details name all of it: "Put the dough", not "add a pinch of sugar" or
+        # "pour 2 gallons of water", which are portions; nor what the summary verb is: "Water it")
         later = next((o for x in rest for o in x.objects if not o.coref and o.noun.plural == plural
-                      and lex.physical(o.noun.lemma) and (plural or not lex.is_substance(o.noun.lemma))), None)
+                      and lex.physical(o.noun.lemma) and o.noun.lemma != b.lemma and (
+                          plural or not lex.is_substance(o.noun.lemma)
+                          or b.lemma not in FILLING and _all_of(o, doc, sents[1].start))), None)
         if later is not None:
             b.objects[0] = replace(later, coref=True)
+
+
+def _all_of(obj: Obj, doc, start: int) -> bool:
+    """Whether a stuff is named whole ("the dough", "your sauce") after token ``start``."""
+    head = obj.noun.lemma.rsplit("_", 1)[-1]
+    return any(t.lemma_.lower() == head and t.pos_ in ("NOUN", "PROPN") and any(
+        c.dep_ == "poss" or c.dep_ == "det" and c.lower_ in ("the", "this", "that") for c in t.children)
+        for t in doc[start:])
 
 
 _ALTERNATIVE = re.compile(r"(?i)\b(\w+)\s+(?:instead\s+of|rather\s+than)\s+(?:(?:a|an|the|some)\s+)?(\w+)[^,.;:!?()]*")

@@ -23,6 +23,7 @@ WordNet synsets (hypernyms of its senses).  The best score wins, a tie goes to t
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Iterable
@@ -67,8 +68,9 @@ W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
 ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "named_place": 0.5, "landmark": 0.0, "member": 0.0,
         "topic": -0.3,     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
+        "made": -0.3,      # what the title makes, in view once it is being made ("Make a Lasagna": "bake it")
         "animate": -0.3}   # the pet or person last named, for "him"/"her" however far back ("Let him go in")
-_UNAGED = frozenset({"topic", "animate"})
+_UNAGED = frozenset({"topic", "made", "animate"})
 _NAMED = frozenset({"named", "named_place", "subject", "introduced"})    # roles of words named outside the commands
 TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named one)
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
@@ -76,10 +78,15 @@ W_AVOID = 2.0       # ... or avoids a kind it is
 W_ACTION = 1.0      # the ontology's preference for the objects of the verb's action is missed
 W_ABSORBED = 1.5    # a seasoning just added: "add 2 teaspoons of sugar and heat it" heats the milk
 _ADDING = frozenset({"add", "sprinkle", "scatter", "stir", "mix", "whisk", "fold", "beat", "dust", "season"})
+_WORKING = frozenset({"stir", "mix", "whisk", "fold", "beat"})
 _SEASONING = "flavorer.n.01"
 W_SIDE = 0.5        # a side of a thing ("brush the tops with egg; bake them"): the thing is meant more often
 _SIDES = frozenset({"top", "bottom", "side", "front", "back", "underside", "surface", "half", "outside", "inside",
                     "exterior", "interior"})
+# the weight of each term of ``Resolver.resolve``'s features (a role's weight is the ROLE above)
+WEIGHTS = {**{"role_" + r: w for r, w in ROLE.items()}, "age": -W_AGE, "later": W_LATER, "side": -W_SIDE,
+           "number": -W_NUMBER, "want": -W_WANT, "avoid": -W_AVOID, "action": -W_ACTION, "animate": -W_WANT,
+           "absorbed": -W_ABSORBED}
 
 
 @dataclass(frozen=True)
@@ -142,6 +149,7 @@ class Resolver:
         self.kinds = functools.lru_cache(maxsize=8192)(self._kinds)
         self.action_wants = functools.lru_cache(maxsize=2048)(self._action_wants)
         self.animate_lemma = functools.lru_cache(maxsize=8192)(self._animate_lemma)
+        self.trace: list | None = None     # (pronoun, instruction, [(candidate, features)]) of each resolution, when a list
 
     def resolve(self, pronoun: Token, b: _Instr, ante: Obj | None) -> tuple[Obj, ...]:
         """The thing(s) ``pronoun`` (an object or landmark of instruction ``b``) refers to."""
@@ -167,26 +175,31 @@ class Resolver:
             c.dep_ in ("prt", "advmod") and c.lower_ == "in" for c in b.verb.children)
 
         def score(c: Candidate) -> float:
-            s = ROLE[c.role] - W_AGE * (0 if c.role in _UNAGED else c.age) + (W_LATER if c.role == "landmark" else 0.0)
-            s -= W_SIDE if any(o.noun.lemma in _SIDES for o in c.objs) else 0.0
-            if c.plural is not None and c.plural != plural:
-                s -= W_NUMBER
+            return round(sum(WEIGHTS[k] * v for k, v in features(c).items()), 6)     # (ties go to the most recent)
+
+        def features(c: Candidate) -> dict[str, float]:
+            """The candidate's terms of the scoring model (``WEIGHTS`` weighs them)."""
+            f = {"role_" + c.role: 1.0, "age": 0.0 if c.role in _UNAGED else float(c.age),
+                 "later": float(c.role == "landmark"),
+                 "side": float(any(o.noun.lemma in _SIDES for o in c.objs)),
+                 "number": float(c.plural is not None and c.plural != plural)}
+            want = avoid = 0.0
             for r in ruled:
                 if "content" in r.wants:
                     # "fill the carafe with water and pour it ...": what was filled in, when there is any
-                    s -= W_WANT if filled and not c.content else 0.0
+                    want += float(filled and not c.content)
                 elif r.wants and any(self.misses(o, r.wants) for o in c.objs):
-                    s -= W_WANT
+                    want += 1.0
                 if r.avoids and ("content" in r.avoids and c.content or any(self.is_one(o, r.avoids) for o in c.objs)):
-                    s -= W_AVOID
-            if wants and any(self.misses(o, wants) for o in c.objs):
-                s -= W_ACTION
-            if animate and any(self.misses(o, _ANIMATE) for o in c.objs):
-                s -= W_WANT
-            if c.absorbed and not rubbed_in and not any("content" in r.wants for r in ruled):
-                s -= W_ABSORBED
-            return s
+                    avoid += 1.0
+            f["want"], f["avoid"] = want, avoid
+            f["action"] = float(bool(wants) and any(self.misses(o, wants) for o in c.objs))
+            f["animate"] = float(animate and any(self.misses(o, _ANIMATE) for o in c.objs))
+            f["absorbed"] = float(c.absorbed and not rubbed_in and not any("content" in r.wants for r in ruled))
+            return f
 
+        if self.trace is not None:
+            self.trace.append((pronoun, b, [(c, features(c)) for c in candidates]))
         best = max(candidates, key=score)     # max keeps the first (most recent) of equals
         if plural and best.plural is False and ante is not None and ante.mentions:
             # ("take the lid off and let them fry": no thing of the step is "them"; what the step
@@ -235,9 +248,9 @@ class Resolver:
             for m in ante.mentions:
                 if m.role == "animate":
                     continue
-                if m.role == "topic":
+                if m.role in ("topic", "made"):
                     if all(o.noun.lemma not in seen for o in m.objs):
-                        found.append(Candidate(m.objs, m.plural, "topic", TOPIC_AGE))
+                        found.append(Candidate(m.objs, m.plural, m.role, TOPIC_AGE))
                 elif len(m.objs) > 1 or m.objs[0].noun.lemma not in seen:
                     seen.update(o.noun.lemma for o in m.objs if len(m.objs) == 1)
                     found.append(Candidate(m.objs, m.plural, m.role, len(b.earlier) + 1 + m.age, m.content, m.absorbed))
@@ -274,8 +287,11 @@ class Resolver:
             # ("knock the ice off the scraper and put it on the floor": the stuff taken off is gone,
             # the thing it was on is what is meant next)
             # (and what is trimmed, skimmed or peeled off a thing is waste: "trim the fat off the beef, wrap it")
-            removed = any(w in _REMOVING for w, objs in x.preps if objs) and bool(x.objects) and (all(
-                self._stuff(o) or self.is_one(o, _REMOVED_STUFF) for o in x.objects) or x.lemma.split("_")[0] in _CLEARING)
+            # (also without saying off what: "shake off the extra and toss them in the flour")
+            clearing = x.lemma.split("_")[0] in _CLEARING
+            removed = bool(x.objects) and (any(w in _REMOVING for w, objs in x.preps if objs) and (all(
+                self._stuff(o) or self.is_one(o, _REMOVED_STUFF) for o in x.objects) or clearing)
+                or clearing and "off" in (x.particle, x.lemma.partition("_")[2]))
             for word, objs in reversed(x.preps):
                 filling = word == "with" and x.lemma in FILLING     # "fill the pot with water": the water is in it
                 role = "object" if removed and word in _REMOVING else "landmark"
@@ -300,18 +316,27 @@ class Resolver:
                                 stuff(o), seasoning) for o, seasoning in zip(group, added)]
         return found
 
-    @staticmethod
-    def topic(title: Obj | None) -> Obj | None:
-        """The thing a how-to's title acts on, as the antecedent its first step starts from: a
-        referent of every step's pronouns that fit it better than the things named lately."""
+    def topic(self, title: Obj | None, steps: Iterable[str] = (), role: str = "topic") -> Obj | None:
+        """The thing a how-to's title acts on (or, with role "made", makes), as the antecedent its
+        first step starts from: a referent of every step's pronouns that fit it better than the
+        things named lately."""
         if title is None:
             return None
         objs = tuple(o for m in title.mentions if m.role == "object" and len(m.objs) == 1 for o in m.objs)[:1]
         if not objs:
             return None
         plural = next(m.plural for m in title.mentions if m.objs == objs)
-        clean = replace(objs[0], group=(), mentions=())
-        return replace(clean, mentions=(Mention((clean,), plural, "topic", 0),))
+        clean = self._as_named(replace(objs[0], group=(), mentions=()), " ".join(steps).lower())
+        return replace(clean, mentions=(Mention((clean,), plural, role, 0),))
+
+    def _as_named(self, obj: Obj, text: str) -> Obj:
+        """The title's compound as the steps name it: "Cure Green Olives in Brine" whose steps say
+        only "the olives" ("put them in a bowl" puts the olives there)."""
+        *modifiers, head = obj.noun.lemma.split("_")
+        if not modifiers or not self.lex.has_noun(head) or re.search(r"\b" + r"[\s-]".join(
+                map(re.escape, [*modifiers, head])), text) or not re.search(rf"\b{re.escape(head)}(?:e?s)?\b", text):
+            return obj
+        return replace(obj, noun=Word(head, obj.noun.pos, plural=obj.noun.plural))
 
     def carried(self, ante: Obj | None, tokens: Iterable[Token]) -> tuple[Mention, ...]:
         """What a step hands on besides what its commands named: the title's thing, and the animal or
@@ -369,7 +394,14 @@ class Resolver:
     def _seasoning_added(self, x: _Instr, obj: Obj, numbers: dict[str, bool | None]) -> bool:
         """"add 2 teaspoons of sugar", "sprinkle the salt over it": a seasoning (WordNet's first food
         sense of the word is a flavorer; not "the peppers", a vegetable) added to something."""
-        if x.lemma.split("_")[0] not in _ADDING or numbers.get(obj.noun.lemma) is True:
+        verb = x.lemma.split("_")[0]
+        if verb not in _ADDING or numbers.get(obj.noun.lemma) is True:
+            return False
+        # (a verb that also works a whole adds only into something: "stir in the salt", "whisk the
+        # sugar into the eggs"; "stir the sauce" stirs it)
+        if verb in _WORKING and not (x.particle == "in" or x.lemma.endswith("_in") or any(
+                w in ("in", "into") for w, _ in x.preps) or any(
+                c.dep_ == "prt" and c.lower_ == "in" for c in x.verb.children)):
             return False
         food = next((s for s in self.lex.wn.synsets(obj.noun.lemma, "n") if s.lexname() == "noun.food"), None)
         return food is not None and any(h.name() == _SEASONING for h in food.closure(lambda s: s.hypernyms()))

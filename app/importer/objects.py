@@ -129,8 +129,11 @@ class ObjectBuilder:
             else:   # "a couple of drops of oil": the number word heads
                 amount = obj.quantity and replace(obj.quantity, value=Q.number_value(tok))
             return replace(obj, quantity=amount or obj.quantity), qtoks | {tok.i}
-        # (a noun in -ing is its own lemma: "bedding", not spaCy's verb lemma "bed")
-        lemma = self.lex.noun_lemma(tok.lower_ if tok.tag_ == "VBG" else tok.lemma_.lower(), tok.lower_)
+        # (a noun in -ing is its own lemma: "bedding", not spaCy's verb lemma "bed"; and a noun in
+        # -est or -er the tagger made a superlative or comparative: "the zest/JJS" is no "z")
+        own = tok.tag_ == "VBG" or tok.tag_ in ("JJS", "JJR") and self.lex.has_noun(tok.lower_) and not (
+            self.lex.wn.synsets(tok.lower_, "a") or self.lex.wn.synsets(tok.lower_, "s"))
+        lemma = self.lex.noun_lemma(tok.lower_ if own else tok.lemma_.lower(), tok.lower_)
         glued = _glued_head(tok, self.lex)
         if glued is not None:   # "the door rack/VB": the rack, of the door
             modifier, lemma = lemma, self.lex.noun_lemma(glued.lower_, glued.lower_)

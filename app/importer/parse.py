@@ -462,8 +462,10 @@ class SemanticParser:
                 measured = any(Q.unit_of(c) or Q.glued(c) for c in pobjs)
                 amount = measured or any(Q.count_of(c) for c in pobjs)
                 # "stir in the cheese", "stir in a little more sugar", not "soak in water"
-                said = [{d.lower_ for d in c.subtree if d.i < c.i} & _SOME_STUFF if self._food_or_stuff(c) else set()
-                        for c in pobjs]
+                # (and a part of a food: "stir in the zest of the orange")
+                said = [{d.lower_ for d in c.subtree if d.i < c.i} & _SOME_STUFF if self._food_or_stuff(c) or any(
+                    self._food_or_stuff(g) for o in c.children if o.dep_ == "prep" and o.lower_ == "of"
+                    for g in o.children if g.dep_ == "pobj") else set() for c in pobjs]
                 stuff = bool(pobjs) and all(said)
                 # ("spray on more oil": some more of a stuff; not "walk on the board", a place)
                 some_stuff = bool(pobjs) and all(w - {"the"} for w in said)

@@ -105,9 +105,9 @@ class Importer:
         title_instr, title_ante = self.instructions(_title_command(title), None, title=True)
         task, task_args = task_of(list(title_instr), builder)
         imported, actions, failures = [], [], []
-        # (what a title makes does not exist before the last steps: "Make a Paper Snowflake", "fold it")
+        # (what a title makes is no thing the first steps act on: "Make a Paper Snowflake", "fold it")
         made = bool(title_instr) and self.parser.lex.creates(title_instr[0].verb.lemma)
-        ante: Obj | None = None if made else self.parser.objects.coref.topic(title_ante)
+        ante = self.parser.objects.coref.topic(title_ante, (s.text for s in steps), "made" if made else "topic")
         for index, step in enumerate(steps, start=1):
             instrs, ante = self.instructions(step.text, ante)
             for detail in step.details if not instrs else ():

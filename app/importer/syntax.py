@@ -189,8 +189,11 @@ _SIZE_NOUNS = frozenset({"size", "length", "width", "thickness", "shape"})
 def verb_ending_compound(noun: Token, lex: Lexicon) -> Token | None:
     """"let the sauce/compound bubble/NN gently", "let the batter/amod rest/NN": behind "let" or "make",
     a singular noun that is a base verb with a noun right before it is that noun's action; the noun
-    is the thing, else None."""
+    is the thing, else None.  A food is no action: "make caramel sauce" makes the sauce."""
     if noun.tag_ != "NN" or not lex.is_base_verb(noun.lower_) or lex.named_compound(f"{noun.doc[noun.i - 1].lower_}_{noun.lower_}"):
+        return None
+    senses = lex.noun_senses(noun.lower_)
+    if senses and senses[0].lexname() == "noun.food":
         return None
     return next((c for c in noun.children if c.dep_ in ("compound", "amod") and c.i == noun.i - 1 and c.pos_ == "NOUN"), None)
 

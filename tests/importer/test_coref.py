@@ -102,6 +102,44 @@ def test_what_is_trimmed_or_peeled_off_a_thing_is_waste_and_the_thing_is_the_ref
     assert _referent(parser, text) == expected
 
 
+@pytest.mark.parametrize("text, expected", [
+    ("Lift the prawns out of the marinade, shake off the extra and roll them in the crumbs.", [("prawn", True)]),
+    ("Take the squid out of the milk, shake off the excess and drop it in the flour.", [("squid", True)]),
+])
+def test_what_is_shaken_off_without_saying_off_what_is_waste(parser, text, expected):
+    """"shake off the extra" names no thing to go on with: "them" is what it was shaken off."""
+    assert _referent(parser, text) == expected
+
+
+def test_the_pronoun_of_a_summary_that_lets_a_stuff_rise_names_the_stuff_its_details_name(parser):
+    """"Let it rise" lets the dough rise, though dough has no shape of its own (only a summary that
+    fills something skips a stuff: "Fill it with soil. Shovel in the topsoil")."""
+    text = "3. Let it rise. Put the dough in a greased bowl and cover the bowl with a cloth."
+    assert _referent(parser, text, parser.parse_step("Close the lid.").antecedent, at=0) == [("dough", True)]
+    assert _referent(parser, "3. Fill it with soil. Shovel in the topsoil and press it down.",
+                     parser.parse_step("Set the pot on the bench.").antecedent, at=0) == [("pot", True)]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a portion of a stuff added is no thing the summary tastes
+    ("4. Taste it before you serve it. Add a pinch of sugar if it is too sharp.", [("soup", True)]),
+    ("4. Taste it. Stir in a little more oil if it seems dry.", [("soup", True)]),
+    # nor is what the summary's verb is: one waters no water
+    ("4. Water it well. Pour 2 gallons of water around the base of the pot.", [("soup", True)]),
+])
+def test_a_summary_s_pronoun_names_no_portion_of_a_stuff_its_details_add(parser, text, expected):
+    before = parser.parse_step("Ladle the soup into a bowl.").antecedent
+    assert _referent(parser, text, before, at=0) == expected
+
+
+def test_a_stuff_stirred_is_no_seasoning_absorbed_by_what_came_before(parser):
+    """"stir the sauce": the sauce is stirred, not added to anything, so "let it cool" lets the sauce
+    cool ("stir in the salt and let it cool" still lets no salt cool)."""
+    text = "Set the pan over low heat, stir the sauce until the lumps melt and let it cool."
+    assert _referent(parser, text) == [("sauce", True)]
+    assert _referent(parser, "Pour the cream into the pot, stir in the salt and let it cool.") == [("cream", True)]
+
+
 def test_the_previous_step_is_the_candidate_when_the_step_names_nothing(parser):
     before = parser.parse_step("Wash the apples in the sink.")
     assert _referent(parser, "Dry them with a towel.", before.antecedent) == [("apple", True)]
@@ -377,6 +415,22 @@ def test_what_the_title_acts_on_is_a_referent_when_the_things_named_lately_do_no
 def test_what_a_title_makes_is_no_referent_before_it_exists():
     assert _objects_per_step("Make a Paper Boat", ["Take a sheet of paper.", "Fold it in half."])[-1] == [
         ("fold", ["paper"])]
+
+
+def test_what_a_title_makes_is_the_referent_once_nothing_named_lately_fits():
+    """"How to Make a Meat Loaf ... Bake it": what is baked is the loaf being made, not the oven
+    just preheated (a thing named lately that fits still wins: "fold it" folds the paper above)."""
+    steps = ["Preheat the oven to 350 degrees.", "Bake it for an hour."]
+    assert _objects_per_step("How to Make a Meat Loaf", steps)[-1] == [("bake", ["meat_loaf"])]
+
+
+def test_the_title_s_compound_is_the_referent_as_the_steps_name_it():
+    """"Soak an Air Plant" whose steps say "the plant": "shake it" shakes the plant, as a reader
+    names it; where the steps say "air plant", the compound stays."""
+    steps = ["Soak it in a bowl of water for an hour, so that the plant can drink.", "Shake it gently."]
+    assert _objects_per_step("How to Soak an Air Plant", steps)[-1] == [("shake", ["plant"])]
+    steps = ["Soak it in a bowl of water for an hour.", "Shake the air plant gently and dry it."]
+    assert _objects_per_step("How to Soak an Air Plant", steps)[-1] == [("shake", ["air_plant"]), ("dry", ["air_plant"])]
 
 
 def test_her_or_him_as_an_object_is_the_animal_in_view_and_her_as_a_possessive_is_no_object():

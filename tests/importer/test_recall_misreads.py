@@ -78,6 +78,30 @@ def test_a_noun_in_er_before_upside_down_is_the_thing_turned(parse):
     assert [o.noun.lemma for o in ins.objects] == ["decanter"]
 
 
+@pytest.mark.parametrize("text, lemmas", [
+    ("Grate the zest of the lime into the bowl.", ["zest"]),
+    ("Chop the mint, the chives and the zest of the lime together.", ["mint", "chive", "zest"]),
+    # (and a part of a food stirred in is what goes in, as "stir in the juice of a lemon")
+    ("Stir in the zest of the orange.", ["zest"]),
+])
+def test_a_noun_tagged_as_a_superlative_keeps_its_own_lemma(parse, text, lemmas):
+    """"the zest/JJS": the tagger's superlative lemma is "z" (a letter in WordNet); the word is no
+    adjective at all, so it is its own lemma."""
+    (ins,) = parse(text)
+    assert [o.noun.lemma for o in ins.objects] == lemmas
+
+
+@pytest.mark.parametrize("text, lemma", [
+    ("Make caramel sauce in a heavy pan.", "sauce"),
+    ("Let the sauce bubble gently for 5 minutes.", "sauce"),
+])
+def test_a_food_behind_make_is_the_thing_made_not_an_action(parse, text, lemma):
+    """"make caramel sauce": "sauce" is also a verb, but a food is what is made; "let the sauce bubble"
+    still lets the sauce do something."""
+    ins = parse(text)[0]
+    assert [o.noun.lemma for o in ins.objects] == [lemma]
+
+
 @pytest.mark.parametrize("text, fruit", [
     ("Peel and core the quinces, cut them into thin slices and toss them in a bowl with the sugar, the nutmeg "
      "and the currants.", "quince"),
