@@ -37,6 +37,8 @@ _MENTAL_VERBS = frozenset({"verb.cognition", "verb.perception", "verb.emotion", 
 _PHYSICAL_VERBS = frozenset({"verb.contact", "verb.motion", "verb.change", "verb.creation", "verb.body", "verb.possession"})
 _LOCATIVE = PHYSICAL | {"noun.location", "noun.shape", "noun.quantity", "noun.state", "noun.attribute"}
 # things with shelves and drawers of their own; choosing; openings and empty spaces (``Lexicon._under``)
+_PART_PLACES = frozenset({"side", "end", "middle", "center", "centre", "top", "bottom", "edge", "corner", "front",
+                          "back", "left", "right", "rim", "tip", "surface", "inside", "outside", "base", "point"})
 _HOLDING_PLACES = frozenset({"home_appliance.n.01", "furniture.n.01", "storage_space.n.01", "room.n.01"})
 _ROOMS = frozenset({"room.n.01", "building.n.01"})     # a room itself, any building (a shed, a garage)
 _CHOOSING = frozenset({"choose.v.01"})
@@ -276,6 +278,12 @@ class Lexicon:
     def shelf(self, lemma: str) -> bool:
         """The noun's first sense is a shelf (a part of the room or cupboard it is in)."""
         return self._under(lemma, "n", frozenset({"shelf.n.01"}))
+
+    def open_place(self, lemma: str) -> bool:
+        """The noun's first sense is a location that is no part of a thing: "a warm place", "a shady
+        spot", "a dry area" (not "the side", "the edge", "the top" of something)."""
+        first = self.wn.synsets(lemma, "n")[:1]
+        return bool(first) and first[0].lexname() == "noun.location" and lemma not in _PART_PLACES
 
     def room(self, lemma: str) -> bool:
         """The noun's first sense is a room or a building (a kitchen, a shed, a garage)."""

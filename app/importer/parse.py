@@ -216,7 +216,7 @@ class SemanticParser:
         prep_toks = [c for c in verb.children if (c.dep_ == "prep" or c.dep_ in ("dative", "oprd") and c.pos_ == "ADP"
                                                   and any(g.dep_ == "pobj" for g in c.children))
                      and all(c.i != p.i for p in particles)]
-        prep_toks += [c for c in go.children if c.dep_ == "prep"] if go is not None else []     # ("let go of the rope")
+        prep_toks += [c for c in go.children if c.dep_ == "prep"] if go is not None and go is not verb else []     # ("let go of the rope")
         # "pull the stopper straight up and out/conj<up of the drain": a phrase coordinated with an adverb
         prep_toks += [g for c in verb.children if c.dep_ in ("advmod", "prt") for g in c.children
                       if g.dep_ == "conj" and g.pos_ == "ADP" and any(x.dep_ in ("prep", "pobj") for x in g.children)]
@@ -659,9 +659,10 @@ class SemanticParser:
         if word == "with" or q.lower_ not in ("on", "in"):
             return False
         if goal is None:
-            return self.lex.holds_places(lemma)
+            return self.lex.holds_places(lemma) or self.lex.open_place(lemma)
         first = next((c for c in goal.children if c.dep_ == "pobj"), None)
-        return self.lex.room(lemma) and first is not None and not self.lex.shelf(
+        # ("leave it on the cloth in a warm place": a place of no thing is the action's too)
+        return (self.lex.room(lemma) or self.lex.open_place(lemma)) and first is not None and not self.lex.shelf(
             self.lex.noun_lemma(first.lemma_.lower(), first.lower_))
 
     def _partner_stuff(self, q: Token) -> bool:

@@ -565,6 +565,8 @@ def test_a_preposition_repeated_for_a_second_landmark_is_one_phrase(parse, text,
     ("Wrap the handle with two strips of tape.", ("wrap", ("handle",), frozenset({("with", ("tape",))}))),
     ("Cover the dish tightly with another sheet of foil.", ("cover", ("dish",), frozenset({("with", ("foil",))}))),
     ("Cut off the strips of fat.", ("cut_off", ("strip",), frozenset())),     # the strips themselves
+    ("Set two chunks of hickory on the coals.", ("set", ("hickory",), frozenset({("on", ("coal",))}))),
+    ("Wear two pairs of rubber gloves.", ("wear", ("glove",), frozenset())),
 ])
 def test_a_sheet_or_strip_of_stuff_behind_a_or_a_number_measures_the_stuff(parse, text, expected):
     (ins,) = parse(text)
@@ -682,6 +684,20 @@ def test_a_stuff_word_wordnet_knows_mostly_as_an_adjective_is_still_the_thing_po
      ("keep", ("soup",), frozenset({("in", ("container",)), ("in", ("fridge",))}))),
 ])
 def test_a_second_place_that_is_furniture_or_an_appliance_is_the_action_s_too(parse, text, expected):
+    (ins,) = parse(text)
+    assert _core(ins) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("Leave the bread on the board in a warm place for an hour.",
+     ("leave", ("bread",), frozenset({("on", ("board",)), ("in", ("place",))}))),
+    ("Put the bowl on the counter in a sunny spot.", ("put", ("bowl",), frozenset({("on", ("counter",)), ("in", ("spot",))}))),
+    # (a part of the landmark says where on it: the middle of the table)
+    ("Put the vase on the table in the middle.", ("put", ("vase",), frozenset({("on", ("table",))}))),
+])
+def test_a_second_place_that_is_a_place_of_no_thing_is_the_action_s_too(parse, text, expected):
+    """"on the board in a warm place": a warm place is no part of the board, so it is where the
+    bread is left, as a room would be."""
     (ins,) = parse(text)
     assert _core(ins) == expected
 

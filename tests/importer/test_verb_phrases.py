@@ -29,6 +29,8 @@ def test_particles(parse, text, expected):
 @pytest.mark.parametrize("text, expected", [
     ("Hold the string taut and don't let go until it is tied.", [("hold", ("string",)), ("let_go", ())]),
     ("Let go of the handle and step aside.", [("let_go_of", ("handle",)), ("step", ())]),
+    # (the parser reads a first "Let" as the auxiliary of "let's go")
+    ("Let go as soon as the kite has climbed, and close the gate quietly.", [("let_go", ()), ("close", ("gate",))]),
 ])
 def test_let_go_is_one_verb_and_its_conjunct_a_command(parse, text, expected):
     """WordNet's *let go (of)* releases; no "go" is let happen, and the verb coordinated with the
