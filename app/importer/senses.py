@@ -25,6 +25,7 @@ is Thawing though WordNet files it with "melt").
 """
 from __future__ import annotations
 
+import functools
 import math
 import re
 from dataclasses import replace
@@ -53,6 +54,7 @@ _ALPHA = 2.0    # weight of the base rate in the smoothed preposition evidence
 _W_FRAME = 1.0  # a sense without a transitive sentence frame, used with a direct object
 _W_INCORPORATE, _ADDING = 4.0, "AddingSth"   # "stir in the butter" (a particle "in", no place): adding
 _MIXING = ("Mixing", "Stirring")                # ... by a way of mixing ("whisk in", "beat in", "fold in")
+_W_EXAMPLE = 1.0    # the object is a word of the sense's WordNet examples
 _W_PREF = 1.5   # a misfit of the ontology's selectional preferences (the action's usual objects, goals)
 _W_SEL = 1.0    # a noun sense that fits what the chosen verb sense usually acts on
 _W_MASS = 2.0   # a substance sense of a noun written in the plural
@@ -61,6 +63,11 @@ _GAMMA = 2.0        # ... reweighted by exp(_GAMMA * context fit) (1.5 until dev
                     # pot among plants into a cooking pot; 2.0 scores the same on all 35 dev sets)
 _QUALITY_ENDINGS = ("ness", "ity")
 _KIND = 0.5         # a sense whose nearest hypernym is a household thing counts half as one linked itself
+
+
+@functools.lru_cache(maxsize=8192)
+def _example_words(wn, synset: str) -> frozenset[str]:
+    return frozenset(re.findall(r"[a-z]+", " ".join(wn.synset(synset).examples()).lower()))
 
 
 def _gerunds(verb: str) -> set[str]:
@@ -245,6 +252,8 @@ class SenseDisambiguator:
                 score -= _W_FRAME    # "move the chair" is not travelling: that sense takes no object
             if name in working_in:
                 score += _W_INCORPORATE     # "stir in the butter": adding it by stirring
+            if objects and self._exemplified(name, objects[0].noun.lemma):
+                score += _W_EXAMPLE         # WordNet's own example: "make the bed" is make.v.27
             scored.append((score, -rank, name))
         scored.sort(reverse=True)
         ranked = tuple(n for _, _, n in scored)
@@ -253,6 +262,11 @@ class SenseDisambiguator:
         if incorporated and best and self._incorporates(best, (_ADDING, *_MIXING)):
             concept = next((c for c in self._action_concepts(best) if self.onto.is_a(c, _ADDING)), _ADDING)
         return Word(lemma, "VERB", best, concept, ranked)
+
+    def _exemplified(self, synset: str, noun: str) -> bool:
+        """The sense's WordNet examples use the noun ("make the bed", "set the table")."""
+        head = noun.rsplit("_", 1)[-1]
+        return bool({head, f"{head}s", f"{head}es"} & _example_words(self.wn, synset))
 
     @staticmethod
     def _given(table: dict, key: str, synset: str, prior: float) -> float:
