@@ -331,10 +331,14 @@ class Resolver:
 
     def _as_named(self, obj: Obj, text: str) -> Obj:
         """The title's compound as the steps name it: "Cure Green Olives in Brine" whose steps say
-        only "the olives" ("put them in a bowl" puts the olives there)."""
+        mostly "the olives" ("put them in a bowl" puts the olives there)."""
         *modifiers, head = obj.noun.lemma.split("_")
-        if not modifiers or not self.lex.has_noun(head) or re.search(r"\b" + r"[\s-]".join(
-                map(re.escape, [*modifiers, head])), text) or not re.search(rf"\b{re.escape(head)}(?:e?s)?\b", text):
+        if not modifiers or not self.lex.has_noun(head):
+            return obj
+        # (named in full now and then, by the head mostly: "Bake Chicken Wings ... bake the wings")
+        whole = len(re.findall(r"\b" + r"[\s-]".join(map(re.escape, [*modifiers, head])), text))
+        alone = len(re.findall(rf"\b{re.escape(head)}(?:e?s)?\b", text)) - whole
+        if alone <= whole:
             return obj
         return replace(obj, noun=Word(head, obj.noun.pos, plural=obj.noun.plural))
 

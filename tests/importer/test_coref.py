@@ -433,6 +433,21 @@ def test_the_title_s_compound_is_the_referent_as_the_steps_name_it():
     assert _objects_per_step("How to Soak an Air Plant", steps)[-1] == [("shake", ["air_plant"]), ("dry", ["air_plant"])]
 
 
+def test_the_title_s_compound_is_named_as_the_steps_name_it_most_often():
+    """"Bake Chicken Wings" whose steps say "chicken wings" once and "the wings" after: the wings."""
+    steps = ["Soak them in salted water for an hour, so that the chicken wings stay juicy.",
+             "Dry the wings and lay the wings on a rack."]
+    assert _objects_per_step("How to Bake Chicken Wings", steps)[0] == [("soak", ["wing"])]
+    steps = ["Soak them in salted water for an hour, so that the chicken wings stay juicy.",
+             "Dry the chicken wings and lay the wings on a rack."]
+    assert _objects_per_step("How to Bake Chicken Wings", steps)[0] == [("soak", ["chicken_wing"])]
+
+
+def test_what_one_tastes_or_eats_is_a_food_not_the_pan_named_last():
+    steps = ["Pour the sauce into the pan and heat the pan gently.", "Taste it and add more salt."]
+    assert _objects_per_step("How to Warm a Sauce", steps)[-1][0] == ("taste", ["sauce"])
+
+
 def test_her_or_him_as_an_object_is_the_animal_in_view_and_her_as_a_possessive_is_no_object():
     steps = ["Put a towel in the box and set the box on the floor.", "Pick your kitten up gently and lower her into the box.",
              "Brush her coat until it shines."]
