@@ -88,9 +88,9 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             t.dep_, before.dep_, before.head = "dobj", "amod", t
             for c in [c for c in before.children if c.dep_ == "det"]:
                 c.head = t
-        if t.dep_ == "dobj" and before is not None and before.head.i == t.i and before.dep_ in ("amod", "compound") \
+        if t.dep_ == "dobj" and before is not None and before.head.i == t.i and before.dep_ in ("amod", "compound", "aux") \
                 and (t.tag_ == "JJ" and before.tag_ in ("NN", "NNS") and lex.physical(before.lemma_.lower())
-                     or _noun_taken_for_adjective(lex, before, t)):
+                     or _noun_taken_for_adjective(lex, before, t) or _thing_before_its_posture(lex, before, t)):
             # "Lay the loom/amod flat/JJ/dobj on the table": the noun is the object, the adjective how it lies
             for c in [c for c in t.children if c.i < before.i]:
                 c.head = before
@@ -249,6 +249,16 @@ def _noun_taken_for_adjective(lex: Lexicon, before, t) -> bool:
     word = before.lower_
     return before.tag_ == "JJ" and t.tag_ == "NN" and lex.physical(word) and not lex.wn.synsets(word, "a") \
         and not lex.wn.synsets(word, "s") and bool(lex.wn.synsets(t.lower_, "a") or lex.wn.synsets(t.lower_, "s"))
+
+
+_POSTURES = frozenset({"upright", "upside", "sideways", "vertical", "horizontal"})
+
+
+def _thing_before_its_posture(lex: Lexicon, before, t) -> bool:
+    """"Hold the can/MD upright/VB/dobj", "Store the decanter/JJS upright/NN": however the tagger read
+    the two, a word of how a thing stands after a noun says how the noun's thing is held."""
+    return t.lower_ in _POSTURES and lex.physical(lex.noun_lemma(before.lemma_.lower(), before.lower_)) \
+        and lex.has_noun(before.lower_) and before.pos_ != "PRON"
 
 
 def _noun_after_adjectives(t):

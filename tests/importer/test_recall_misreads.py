@@ -92,6 +92,18 @@ def test_a_noun_tagged_as_a_superlative_keeps_its_own_lemma(parse, text, lemmas)
 
 
 @pytest.mark.parametrize("text, lemma", [
+    ("Hold the can upright while you spray.", "can"),          # can/MD upright/VB/dobj
+    ("Keep the decanter upright in the cupboard.", "decanter"),  # decanter/JJS upright/NN/dobj
+    ("Hold the can upside down and shake it.", "can"),
+])
+def test_a_word_of_posture_behind_a_thing_is_how_the_thing_is_held(parse, text, lemma):
+    """"Hold the can upright": the tagger reads "can" as a modal and "upright" as the object; the
+    thing held is the can, upright is how."""
+    ins = parse(text)[0]
+    assert [o.noun.lemma for o in ins.objects] == [lemma]
+
+
+@pytest.mark.parametrize("text, lemma", [
     ("Make caramel sauce in a heavy pan.", "sauce"),
     ("Let the sauce bubble gently for 5 minutes.", "sauce"),
 ])
