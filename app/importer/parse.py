@@ -175,7 +175,9 @@ class SemanticParser:
                      and S.after_verb_or_object(verb, c) and not S.heads_complex_preposition(c, self.lex)
                      and not any(S.absolute_with(w) for w in verb.children if w.dep_ == "prep" and w.i < c.i)
                      or (c.dep_ == "prep" and not any(g.dep_ in ("pobj", "pcomp", "prep") for g in c.children)
-                         and self.lex.phrasal(f"{lemma}_{c.lower_}"))    # "turn the grill on"
+                         and self.lex.phrasal(f"{lemma}_{c.lower_}")     # "turn the grill on"
+                         # (not behind a later verb: "take the pot off and let it sit with the lid on")
+                         and all(t.pos_ not in ("VERB", "AUX") for t in verb.doc[verb.i + 1:c.i]))
                      or c.dep_ == "dobj" and S.noun_before_particle(c, self.lex) is not None
                      # ("leave the candle alone/oprd": the parser's resulting state is the particle)
                      or c.dep_ in ("oprd", "acomp") and c.lower_ in S.PARTICLE_ADVERBS and S.after_verb_or_object(verb, c)

@@ -46,8 +46,8 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
         pobj = next((d for c in p.children if c.dep_ == "pcomp" and c.tag_ == "VBG"
                      and (c.i == p.i + 1 or c.i == p.i + 2 and any(n.dep_ in ("nsubj", "compound") and n.i == p.i + 1 for n in c.children))
                      for d in c.children if d.dep_ == "dobj" and d.i == c.i + 1
-                     and all(n.dep_ in ("dobj", "nsubj", "compound", "prep") for n in c.children)
-                     and sum(n.dep_ != "prep" for n in c.children) == (1 if c.i == p.i + 1 else 2)), None)
+                     and all(n.dep_ in ("dobj", "nsubj", "compound", "prep", "cc", "conj") for n in c.children)
+                     and sum(n.dep_ not in ("prep", "cc", "conj") for n in c.children) == (1 if c.i == p.i + 1 else 2)), None)
     if pobj is not None:
         of = next((c for c in pobj.children if c.dep_ == "prep" and c.lower_ == "of"), None)
         if of is not None:
@@ -90,7 +90,7 @@ def prep_parts(p: Token, lex: Lexicon) -> tuple[str, list[Token], str]:
     return p.lower_, coordinated(noun_head(pobj, lex)), lex.complex_preposition(p.lower_) or "spatial"
 
 
-_NOUN_PREPS = frozenset({"with", "in", "into", "on", "onto", "over"})   # not "by wiping the surface"
+_NOUN_PREPS = frozenset({"with", "in", "into", "on", "onto", "over", "under"})   # not "by wiping the surface"
 
 
 def heads_complex_preposition(tok: Token, lex: Lexicon) -> bool:
@@ -1007,6 +1007,10 @@ def goal_in_object_clause(verb: Token, dobjs: list[Token]) -> Token | None:
     clauses = [t for d in dobjs for t in d.subtree if t.dep_ in ("relcl", "acl") and t.pos_ in ("VERB", "AUX")]
     clauses += [c for c in verb.children if c.dep_ == "advcl" and c.i > end
                 and any(g.dep_ == "nsubj" and g.tag_ == "WDT" for g in c.children)]    # "... that still smells/advcl"
+    # (a clause set off by a comma comments on the thing: "use a pencil, which smudges in the machines")
+    clauses = [c for c in clauses if not any(
+        g.dep_ in ("nsubj", "nsubjpass") and g.lower_ == "which" and g.i > 0 and c.doc[g.i - 1].text == ","
+        for g in c.children)]
     for clause in clauses:
         # ("furniture that stands in front of the baseboards away/advmod from the wall": away from it)
         # ("lay the leaf you saved over the strips": a placing verb's "over", "across", "under", "around" too)

@@ -1137,3 +1137,20 @@ def test_a_noun_in_er_keeps_its_own_lemma_not_the_verb_spacy_reads_in_it(parse, 
     first = parse(text)[0]
     words = tuple(o.noun.lemma for o in [*first.objects, *(x for p in first.preps for x in p.objects)])
     assert words == lemmas
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a clause set off by a comma comments on the thing: the machines are no place of the using
+    ("Don't use a marker, which smears in the damp air.", ("use", ("marker",), frozenset())),
+    # (a clause without the comma still gives a placing verb its goal)
+    ("Put the toys your child has outgrown in a box.", ("put", ("toy",), frozenset({("in", ("box",))}))),
+])
+def test_a_comment_on_the_object_gives_the_action_no_place(parse, text, expected):
+    assert _core(parse(text)[0]) == expected
+
+
+def test_under_running_water_is_a_place_even_when_the_next_command_hangs_on_running(parse):
+    """"under running/VBG/pcomp water/dobj and peel/conj<running ...": the water is the landmark."""
+    scrub, peel = parse("Scrub the carrots under running water and peel off the thin skin.")
+    assert _core(scrub) == ("scrub", ("carrot",), frozenset({("under", ("water",))}))
+    assert _core(peel)[:2] == ("peel_off", ("skin",))

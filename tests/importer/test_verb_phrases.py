@@ -27,6 +27,15 @@ def test_particles(parse, text, expected):
 
 
 @pytest.mark.parametrize("text, expected", [
+    ("Take the pan off the heat and let it stand for 5 minutes with the lid on", [("take", ("pan",)), ("let", ("pan",))]),
+    ("Turn the oven and the fan on.", [("turn_on", ("oven", "fan"))]),
+])
+def test_a_bare_particle_behind_a_later_verb_is_not_the_first_verb_s(parse, text, expected):
+    """"... and let it stand with the lid on": the "on" belongs to the lid, not to "take"."""
+    assert [_core(i)[:2] for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
     ("Hold the string taut and don't let go until it is tied.", [("hold", ("string",)), ("let_go", ())]),
     ("Let go of the handle and step aside.", [("let_go_of", ("handle",)), ("step", ())]),
     # (the parser reads a first "Let" as the auxiliary of "let's go")
