@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Optional
+from typing import List, Optional
 
 import typer
 
@@ -131,10 +131,15 @@ def import_cmd(source: str = typer.Argument(..., help="a URL (http:// or https:/
 
 
 @eval_app.command("import")
-def eval_import(gold: Optional[Path] = typer.Option(None, "--gold", help="gold file (JSON Lines, eval/GOLD_FORMAT.md)"),
+def eval_import(gold: Optional[List[Path]] = typer.Option(None, "--gold", help="gold file (JSON Lines, "
+                                                         "eval/GOLD_FORMAT.md); repeat it to pool several files"),
                 as_json: bool = typer.Option(False, "--json", help="print one JSON object"),
                 cross_validate: bool = typer.Option(False, "--cv", help="leave-one-how-to-out: learn word senses "
                                                                         "from the other how-tos of the file"),
+                loso: bool = typer.Option(False, "--loso", help="leave-one-set-out over the --gold files: learn word "
+                                                                "senses from the other files"),
+                untrained: Optional[List[Path]] = typer.Option(None, "--untrained", help="with --loso: a gold file "
+                                                               "scored but kept out of every training (repeatable)"),
                 virtualhome: Optional[Path] = typer.Option(None, "--virtualhome", help="SILVER coverage on VirtualHome "
                                                            "descriptions (JSON Lines) instead of a gold file"),
                 limit: Optional[int] = typer.Option(None, "--limit", min=1, help="with --virtualhome: first N records"),
@@ -158,10 +163,18 @@ def eval_import(gold: Optional[Path] = typer.Option(None, "--gold", help="gold f
         else:
             print_silver(silver)
         return
-    if gold is None:
+    golds = list(gold or []) + [u for u in untrained or [] if u not in (gold or [])]
+    if not golds:
         _fail("give --gold FILE (or --virtualhome FILE for silver coverage)")
+    if loso and cross_validate:
+        _fail("choose --cv (leave one how-to out) or --loso (leave one gold file out), not both")
+    if untrained and not loso:
+        _fail("--untrained only makes sense with --loso")
     try:
-        report = ev.cross_validate(gold) if cross_validate else ev.evaluate(gold)
+        if loso:
+            report = ev.leave_one_set_out(golds, untrained or [])
+        else:
+            report = ev.combine(ev.cross_validate(g) if cross_validate else ev.evaluate(g) for g in golds)
     except ImporterError as err:
         _fail(str(err))
     if as_json:

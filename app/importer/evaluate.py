@@ -279,3 +279,45 @@ def cross_validate(gold_path: str | Path, importer=None) -> ImportReport:
     finally:
         importer.senses.use_counts(saved)
     return score(records, predicted)
+
+
+def combine(reports: Iterable[ImportReport]) -> ImportReport:
+    """Several gold files' reports as one: counts summed, how-tos and failures listed together."""
+    reports = list(reports)
+    failures = Counter()
+    for r in reports:
+        failures.update(r.failures)
+    total = lambda field: sum(getattr(r, field) for r in reports)     # noqa: E731
+    return ImportReport(
+        instructions=total("instructions"), correct_core=total("correct_core"), correct_full=total("correct_full"),
+        false_negative=total("false_negative"), false_positive=total("false_positive"),
+        sense_total=total("sense_total"), sense_correct=total("sense_correct"), kb_correct=total("kb_correct"),
+        failures=dict(failures), per_howto=tuple(h for r in reports for h in r.per_howto),
+        errors=tuple(e for r in reports for e in r.errors))
+
+
+def leave_one_set_out(gold_paths: list[str | Path], untrained: Iterable[str | Path] = (),
+                      importer=None) -> ImportReport:
+    """Leave-one-set-out over several gold files: each file is scored with sense counts learned from
+    the *other* files, never from those in ``untrained`` (scored, kept out of every training) nor
+    from a blind set (which the sense trainer refuses)."""
+    from app.importer.senses import is_blind, train
+    from app.importer.service import get_importer
+
+    importer = importer or get_importer()
+    paths = [Path(p) for p in gold_paths]
+    if len(paths) < 2:
+        raise GoldFormatError("leave-one-set-out needs at least two gold files")
+    kept_out = {Path(p).resolve() for p in untrained} | {p.resolve() for p in paths if is_blind(str(p))}
+    records = {p: read_gold(p) for p in paths}
+    saved = importer.senses.counts
+    reports = []
+    try:
+        for held in paths:
+            importer.senses.use_counts(train(r for p in paths if p != held and p.resolve() not in kept_out
+                                             for r in records[p]))
+            reports.append(score(records[held], predict(records[held], importer)))
+    finally:
+        importer.senses.use_counts(saved)
+    return combine(reports)
+

@@ -532,3 +532,18 @@ def test_him_or_her_names_the_pet_named_steps_before_not_the_things_handled_sinc
     assert per_step[2][-1] == ("let", ["kitten"])
     assert per_step[3] == [("stroke", ["kitten"]), ("close", ["door"])]
 
+
+
+def test_the_trace_records_every_candidate_with_the_terms_that_scored_it(parser):
+    """``Resolver.trace`` (for analysing decisions) lists each pronoun's candidates with their
+    features; the weighted features are the scores, and the winner is the resolution."""
+    resolver = parser.objects.coref
+    resolver.trace = []
+    try:
+        ins = parser.parse_step("Pour the juice into a jug and fill it to the top.").instructions[-1]
+        ((pronoun, _, cands),) = [t for t in resolver.trace if t[1].lemma == "fill"][-1:]
+    finally:
+        resolver.trace = None
+    assert pronoun.lower_ == "it" and ins.objects[0].noun.lemma == "jug"
+    scores = {c.objs[0].noun.lemma: sum(coref.WEIGHTS[k] * v for k, v in f.items()) for c, f in cands}
+    assert max(scores, key=scores.get) == "jug" and scores["juice"] < scores["jug"]

@@ -147,3 +147,43 @@ def test_dev_set_meets_the_targets():
     assert report.kb_correct / n >= 0.85
     assert report.sense_accuracy >= 0.85
     assert report.false_positive / n <= 0.03
+
+
+def test_leave_one_set_out_scores_each_file_with_counts_learned_from_the_other_only():
+    from app.importer.evaluate import leave_one_set_out, predict
+    from app.importer.senses import train
+    from app.importer.service import get_importer
+
+    importer = get_importer()
+    before = importer.senses.counts
+    a, b = FIXTURES / "own" / "gold.jsonl", FIXTURES / "heldout" / "gold.jsonl"
+    report = leave_one_set_out([a, b])
+    assert importer.senses.counts is before          # the shipped counts are back in place
+    expected = []
+    try:
+        for held, other in ((a, b), (b, a)):
+            importer.senses.use_counts(train(read_gold(other)))
+            expected.append(score(read_gold(held), predict(read_gold(held), importer)))
+    finally:
+        importer.senses.use_counts(before)
+    assert report.instructions == sum(r.instructions for r in expected) == 126
+    assert (report.correct_core, report.kb_correct, report.sense_correct) == (
+        sum(r.correct_core for r in expected), sum(r.kb_correct for r in expected), sum(r.sense_correct for r in expected))
+    # (a file kept out of training: the other file is scored with no counts learned from it)
+    untrained = leave_one_set_out([a, b], untrained=[b])
+    importer.senses.use_counts(train([]))
+    try:
+        alone = score(read_gold(a), predict(read_gold(a), importer))
+    finally:
+        importer.senses.use_counts(before)
+    assert untrained.instructions == 126
+    assert untrained.sense_correct - expected[1].sense_correct == alone.sense_correct
+
+
+def test_cli_leave_one_set_out_needs_two_files():
+    from typer.testing import CliRunner
+
+    from app.cli import app
+
+    result = CliRunner().invoke(app, ["eval", "import", "--gold", str(FIXTURES / "own" / "gold.jsonl"), "--loso"])
+    assert result.exit_code != 0 and "at least two gold files" in result.output
