@@ -48,11 +48,14 @@ def _right_behind(verb: Token, subject: Token) -> bool:
 def let_go(verb: Token, lemma: str) -> Token | None:
     """"Don't let go yet", "let go of the rope": the "go" of WordNet's *let go* (release), which
     lets no thing go anywhere."""
-    if lemma == "go" and any(c.dep_ == "aux" and c.lower_ == "let" and c.i == verb.i - 1 for c in verb.children):
-        return verb     # ("Let/aux go/ROOT as soon as it bites": the parser's "let's go")
     if lemma != "let" or any(c.dep_ == "dobj" for c in verb.children):
         return None
     return next((c for c in verb.children if c.dep_ in ("xcomp", "ccomp") and c.lower_ == "go" and c.i == verb.i + 1), None)
+
+
+def let_aux_go(verb: Token, lemma: str) -> bool:
+    """"Let/aux go/ROOT as soon as it bites": the parser's "let's go", WordNet's *let go* too."""
+    return lemma == "go" and any(c.dep_ == "aux" and c.lower_ == "let" and c.i == verb.i - 1 for c in verb.children)
 
 
 def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:

@@ -165,7 +165,7 @@ class SemanticParser:
         base_form = repaired or (verb.tag_ in ("VBD", "VBN") and (S.clause_initial(verb) or S.past_read_for_base(verb)))
         lemma = self.lex.verb_lemma(verb.lower_ if base_form else verb.lemma_.lower())
         go = C.let_go(verb, lemma)
-        lemma = "let_go" if go is not None else lemma
+        lemma = "let_go" if go is not None or C.let_aux_go(verb, lemma) else lemma
         # "stir-fry the garlic": a verb WordNet writes with the word behind the hyphen (spaCy splits it)
         hyphened = S.hyphen_partner(verb, lemma, self.lex)
         lemma = f"{lemma}_{hyphened.lower_}" if hyphened is not None else lemma
@@ -218,7 +218,7 @@ class SemanticParser:
         prep_toks = [c for c in verb.children if (c.dep_ == "prep" or c.dep_ in ("dative", "oprd") and c.pos_ == "ADP"
                                                   and any(g.dep_ == "pobj" for g in c.children))
                      and all(c.i != p.i for p in particles)]
-        prep_toks += [c for c in go.children if c.dep_ == "prep"] if go is not None and go is not verb else []     # ("let go of the rope")
+        prep_toks += [c for c in go.children if c.dep_ == "prep"] if go is not None else []     # ("let go of the rope")
         # "pull the stopper straight up and out/conj<up of the drain": a phrase coordinated with an adverb
         prep_toks += [g for c in verb.children if c.dep_ in ("advmod", "prt") for g in c.children
                       if g.dep_ == "conj" and g.pos_ == "ADP" and any(x.dep_ in ("prep", "pobj") for x in g.children)]

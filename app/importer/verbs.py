@@ -138,7 +138,7 @@ class VerbFinder:
             if imperative:
                 yield tok, repaired
             nodes = [tok] + ([tok.head] if repaired and tok.head.i != tok.i else [])
-            nodes += [g for g in [C.let_go(tok, tok.lemma_.lower())] if g is not None and g is not tok]   # "let go of it and step/conj<go back"
+            nodes += [g for g in [C.let_go(tok, tok.lemma_.lower())] if g is not None]   # "let go of it and step/conj<go back"
             # "I sit down on the couch, get the remote, ...", "the oil will coat the pan, help it ...":
             # verbs listed behind one told by a person or under a modal share its subject; they are
             # the narrative's or the statement's, not commands
