@@ -74,7 +74,7 @@ def read_step(parser: SemanticParser, text: str, antecedent: Obj | None, title: 
     built: list[_Instr] = []
     ante = antecedent
     doc = prepare_doc(parser.nlp, parser.lex, main)
-    if _advice_label(doc) or not title and (_title_line(main) or _list_heading(main)):
+    if _advice_label(doc) or not title and (_title_line(main) or _list_heading(main) or _capital_heading(main)):
         # "Tip: use a timer", "Ingredients: flour, eggs, milk"; "Sheet Pan Nachos": a title among the
         # steps (the how-to's own title is read for the task it names: "Set a Table")
         return StepParse((), antecedent)
@@ -403,9 +403,29 @@ def _statement(sent: Span, lex) -> bool:
     # pile/VBP the coals ...")
     opener = next((t for t in sent if t.pos_ not in _OPENERS and not t.is_space), None)
     led = _behind_leading_phrase(sent, opener, lex) if opener is not None and opener.lower_ in _LEADING_PREPS else None
+    # ("If it is peeling or the wood feels/ROOT soft, sand the spot": the parser's root inside the
+    # leading condition states nothing; the command behind its comma is the sentence's)
+    condition = _leading_condition(sent, opener, lex)
     # ("Damp/VB soil cuts/NNS cleanly": the subject's adjective the tagger took for the command)
-    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) and (led is None or t.i != led.i) or passive(t)
-               or plural_subject(t) for t in sent) or S.adjective_subject_statement(sent[0], lex)
+    return any((t.i > condition or condition == sent.start) and (t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) and (led is None or t.i != led.i)
+                                     or passive(t) or plural_subject(t)) for t in sent) \
+        or S.adjective_subject_statement(sent[0], lex)
+
+
+def _leading_condition(sent: Span, opener: Token | None, lex) -> int:
+    """Where the sentence's command starts behind a leading condition ("If ..., sand ..."): the
+    base-form verb right behind the condition's first comma; else the sentence's start."""
+    if opener is None or opener.lower_ not in S.CONDITION_MARKS - {"for", "as"}:
+        return sent.start
+    bare = _behind_bare_condition(sent, opener, lex)
+    if bare is not None:
+        return bare.i
+    comma = next((t for t in sent if t.text == "," and t.i > opener.i), None)
+    after = next((t for t in sent if comma is not None and t.i > comma.i and t.pos_ not in _OPENERS), None)
+    if after is not None and after.is_alpha and after.pos_ != "AUX" and lex.is_base_verb(after.lower_) \
+            and not any(c.dep_ in ("nsubj", "nsubjpass", "aux") and c.i > comma.i for c in after.children):
+        return after.i      # (a subject before the comma is the condition's: "If the spike leans/NNS/nsubj, tie it ...")
+    return sent.start
 
 
 def _parse_articled(parser: SemanticParser, variant: Articled, prompt: str, delta: int, built: list[_Instr],
@@ -477,6 +497,8 @@ def _statement_cut(sent: Span, lex) -> tuple[int, int] | None:
     first = next((t for t in sent if t.pos_ not in _OPENERS and not t.is_space), None)
     if first is not None and first.lower_ in _LEADING_PREPS:
         first = _behind_leading_phrase(sent, first, lex) or first     # "for the stinky bits add ..., the smell goes"
+    elif first is not None and first.lower_ in S.CONDITION_MARKS:
+        first = initial_verb(sent, lex) or first    # "if one bursts just scoop it out, it happens"
     subject = next((c for c in root.children if c.dep_ in ("nsubj", "nsubjpass", "expl")), None)
     if first is None or subject is None or root.pos_ not in ("VERB", "AUX") or first.i == root.i \
             or not (first.is_alpha and first.pos_ != "AUX" and lex.is_base_verb(first.lower_)):
@@ -515,6 +537,32 @@ def initial_verb(sent: Span, lex) -> Token | None:
             return after
         if first.lower_ in _LEADING_PREPS:
             return _behind_leading_phrase(sent, first, lex)
+        if first.lower_ in S.CONDITION_MARKS:
+            return _behind_bare_condition(sent, first, lex)
+    return None
+
+
+def _behind_bare_condition(sent: Span, first: Token, lex) -> Token | None:
+    """"if one bursts/NNS just scoop/VBP it out", "when its finished/NN add/VB your detergent": a
+    leading condition with no comma whose verb the tagger read as a noun, which the parser made
+    the subject of the command behind it (a form of a verb, "bursts", "finished", heads no real
+    subject: "if people cross/VBP the lawn" states)."""
+    for v in sent:
+        if v.i > first.i + 1 and v.tag_ in ("VB", "VBP") and v.is_alpha and lex.is_base_verb(v.lower_) \
+                and not any(c.dep_ in ("aux", "auxpass") for c in v.children) \
+                and any(c.dep_ == "nsubj" and c.tag_ in ("NN", "NNS") and lex.inflected_verb(c.lower_)
+                        and not lex.mostly_noun(lex.wn.morphy(c.lower_, "v"))
+                        and c.left_edge.i == first.i + 1 and all(t.pos_ == "ADV" for t in sent.doc[c.right_edge.i + 1:v.i])
+                        for c in v.children):
+            return v
+        # "if your knuckles feel loose take/VB the tape off": a base form with no subject of its own
+        # behind the condition's subject and verb
+        if v.i > first.i + 2 and v.tag_ == "VB" and v.is_alpha and lex.is_base_verb(v.lower_) \
+                and v.dep_ not in ("xcomp", "ccomp", "conj", "aux") \
+                and not any(c.dep_ in ("nsubj", "nsubjpass", "aux", "auxpass", "mark") for c in v.children) \
+                and any(w.pos_ in ("VERB", "AUX") and any(c.dep_ in ("nsubj", "nsubjpass") and first.i < c.i < w.i
+                                                          for c in w.children) for w in sent.doc[first.i + 1:v.i]):
+            return v
     return None
 
 
@@ -666,17 +714,24 @@ def _line_labels() -> frozenset[str]:
     return read_words(_LABELS_PATH)
 
 
-_NEEDED = re.compile(r"\s*(?:[-*]\s*)?(?:the\s+)?(?:what|things?|stuff|everything|items?|gear|kit)\s+"
-                     r"(?:you|we|i)(?:'ll|\s+will|\s+would|'d)?\s+need\b(?!\s+to\b)", re.IGNORECASE)
+_NEEDED = re.compile(r"\s*(?:[-*]\s*)?(?:(?:the\s+)?(?:what|things?|stuff|everything|items?|gear|kit)\s+"
+                     r"(?:you|we|i)(?:'ll|\s+will|\s+would|'d)?\s+need\b(?!\s+to\b)"
+                     r"|(?:you|we)(?:'ll|\s+will)?(?:\s+also)?\s+need\s*:"
+                     r"|(?:what'?s\s+)?in\s+the\s+(?:box|kit|pack|package)\s*:)", re.IGNORECASE)
 
 
 def _advice_label(doc: Doc) -> bool:
     """The line opens with a label of advice or of a list before a colon (``data/line_labels.txt``),
-    or says what is needed ("what you need: ice cubes, a plastic bag, ...", "stuff you need: matches")."""
+    or says what is needed or what comes in the box ("what you need: ice cubes, a plastic bag, ...",
+    "stuff you need: matches", "In the box: charger, cable")."""
     if _NEEDED.match(doc.text):
         return True
-    colon = next((t for t in doc[:3] if t.text == ":"), None)
-    return colon is not None and colon.i > 0 and all(t.lower_ in _line_labels() for t in doc[:colon.i] if not t.is_space)
+    colon = next((t for t in doc[:4] if t.text == ":"), None)
+    if colon is None or colon.i == 0:
+        return False
+    # ("Kit contents: ...", "Tools required: ..."): a list named by its last word
+    label = [t.lower_ for t in doc[:colon.i] if not t.is_space]
+    return label[-1] in _line_labels()
 
 
 _MINOR_WORDS = frozenset({"a", "an", "the", "of", "and", "or", "to", "in", "on", "with", "for", "from", "at", "by",
@@ -690,6 +745,14 @@ def _title_line(text: str) -> bool:
     words = text.split()
     return 2 <= len(words) <= 8 and all(w.isalpha() and w[0].isupper() or w.lower() in _MINOR_WORDS
                                         for w in (w.replace("'", "").replace("-", "") for w in words))
+
+
+def _capital_heading(text: str) -> bool:
+    """A line of two words or more in capitals ("BUTTERFLY GARDEN - CARE INSTRUCTIONS", "PAINT CARE:
+    REMOVING LIGHT SCRATCHES") is a heading or a label: none of the 53 such lines of the development
+    golds gives a command."""
+    letters = [c for c in text if c.isalpha()]
+    return len(text.split()) >= 2 and len(letters) >= 6 and sum(c.isupper() for c in letters) >= 0.8 * len(letters)
 
 
 def _list_heading(text: str) -> bool:

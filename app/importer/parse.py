@@ -544,6 +544,11 @@ class SemanticParser:
         prep_toks += [c for p in prep_toks for c in p.children if c.dep_ == "conj" and c.pos_ == "ADP"
                       or c.dep_ == "prep" and c.lower_ != "of" and any(g.dep_ == "pobj" for g in p.children)
                       and not self.lex.complex_preposition(f"{p.lower_} {c.lower_}")]
+        # "with rubbing alcohol or with/conj<rubbing soap", "on the threads where they go and on/conj<go the
+        # head": the preposition repeated behind "or"/"and", which the parser hung below the phrase, is the
+        # phrase's second landmark
+        prep_toks += [c for p in prep_toks for c in p.subtree if c.dep_ == "conj" and c.pos_ == "ADP"
+                      and c.lower_ == p.lower_ and c.head.lower_ != c.lower_ and c.i > p.i]
         previous: Token | None = None
         # (a "from" the parser hung below another phrase's landmark sweeps too: "in half from top to bottom")
         froms = prep_toks + [c for p in prep_toks for o in p.children if o.dep_ == "pobj" for c in o.children
@@ -835,8 +840,11 @@ class SemanticParser:
         if objs and any(w == word and [o.noun.lemma for o in os] == [o.noun.lemma for o in objs] for w, os in b.preps):
             return      # reached twice (through the verb and through the idiom it hangs on)
         # "in water or in the dishwasher": one phrase, its preposition repeated for a second landmark
-        joined = next((os for w, os in reversed(b.preps) if w == word), None) \
-            if p.dep_ == "conj" and p.head.lower_ == p.lower_ else None
+        # ("with a pad soaked in saline or with/prep<clean an antiseptic": the same, hung on the verb)
+        repeated = p.dep_ == "conj" and (p.head.lower_ == p.lower_ or any(
+            a.dep_ == "prep" and a.lower_ == p.lower_ for a in p.ancestors)) \
+            or p.dep_ == "prep" and p.i > 0 and p.doc[p.i - 1].lower_ in ("or", "and")
+        joined = next((os for w, os in reversed(b.preps) if w == word), None) if repeated else None
         if objs and joined is not None:
             joined.extend(o for o in objs if all(o.noun.lemma != j.noun.lemma for j in joined))
             b.last_arg = (landmarks[0].i, joined)

@@ -421,7 +421,8 @@ class SenseDisambiguator:
         return bool(p.objects) and all(
             o.noun.synset is None and o.noun.lemma.endswith(_QUALITY_ENDINGS) or
             o.noun.synset is not None and self.wn.synset(o.noun.synset).lexname() in _NO_PLACE
-            and not any(self._household(c) or self._household_kind(c) for c in o.noun.candidates) for o in p.objects)
+            and not any(self._household(c) or self._household_kind(c) or self.wn.synset(c).lexname() in ("noun.artifact", "noun.object")
+                        for c in o.noun.candidates[:3]) for o in p.objects)
 
     def _household_kind(self, synset: str) -> bool:
         """A kind of a household thing right above it ("opening" under "space")."""

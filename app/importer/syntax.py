@@ -560,6 +560,21 @@ def consequence_command(verb: Token, lex=None) -> bool:
         c.dep_ in ("nsubj", "nsubjpass", "expl") or c.tag_ == "MD" for c in verb.head.children)
 
 
+def negated_behind_comma(verb: Token) -> bool:
+    """ "do that 2 or 3 times, never stir/advcl it with a spoon", "..., and dont fold/conj it up": a
+    base form behind a comma and a negation, with no subject or auxiliary of its own but the "do" of
+    the negation, is a command of its own (a prohibition), however the parser hung it."""
+    if verb.dep_ not in ("conj", "advcl", "ccomp", "dep", "parataxis") or verb.i < verb.head.i or verb.tag_ != "VB" \
+            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark") or c.dep_ == "aux" and c.lower_ not in ("do", "does")
+                   for c in verb.children):
+        return False
+    j = verb.i - 1
+    while j > 0 and verb.doc[j].lower_ in _NEGATING | {"and", "but", "or"}:
+        j -= 1
+    between = {t.lower_ for t in verb.doc[j + 1:verb.i]}
+    return verb.doc[j].text == "," and bool(between & {"n't", "nt", "not", "never"})
+
+
 def consequence_root(verb: Token) -> bool:
     """ "They stay very hot inside, so cut/VBD,ROOT them in half": the parser made the command the
     root and the statement before ", so" / ", but" its clausal complement; the command is drawn from
@@ -611,12 +626,20 @@ def conditioned_conjunct(verb: Token, lex) -> bool:
                for c in verb.children)
 
 
+_NEGATING = frozenset({"do", "does", "n't", "nt", "not", "never"})
+
+
 def comma_before(subject: Token, verb: Token) -> bool:
     """ "When the timer rings, take ...": no comma parts a subject from its verb, so a "subject"
     ending in a comma right before the verb is the rest of a subordinate clause."""
     end = subject.right_edge.i - (subject.right_edge.text in (",", ":"))    # (the comma or colon may hang on the subject)
     # (", then pour ...", "... in cuts, so wear gloves": "then" or "so" may stand between the comma and the verb)
     gap = 3 if end + 2 < len(verb.doc) and verb.doc[end + 2].lower_ in ("then", "so") else 2
+    # (", dont stir/ROOT it at all": a command before the negated one, which the parser made its
+    # clausal subject -- "clip/csubj the thermometer to the side and heat the syrup")
+    if subject.dep_ == "csubj" and subject.tag_ == "VB" and subject.left_edge.i == verb.sent.start \
+            and verb.doc[end + 1].text == "," and all(t.lower_ in _NEGATING for t in verb.doc[end + 2:verb.i]):
+        return True
     # (a subject whose subtree runs past the verb, in a broken parse, ends in no comma before it)
     if subject.i < verb.i and end + 2 == verb.i and verb.doc[end + 1].text == ":" and subject.tag_ == "VB":
         return True     # ("Backflush/VB,nsubj the filter: fill the syringe": a command and its steps, no subject)

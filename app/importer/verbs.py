@@ -111,6 +111,7 @@ class VerbFinder:
         # behind a statement, however deep the parser hung the statement
         # (and wherever the statement hangs: "read the label/advcl<say first, some of them say ..., and take out")
         queue += [(d, d.pos_ != "VERB") for d in start.sent if d.i != start.i and S.consequence_command(d, self.lex)]
+        queue += [(d, False) for d in start.sent if d.i != start.i and S.negated_behind_comma(d)]
         # "Bake/VB/nsubj the cake for 40 minutes, until a toothpick ... comes/ROOT out clean": the
         # sentence's first word, a base verb with an object, is no subject but the command
         # (a subordinate clause runs on into the root: "until", "when"; not "Cut/nsubj both ends/VBZ/ROOT off")
@@ -154,6 +155,7 @@ class VerbFinder:
                         queue.append((child, True))     # "start by removing ... and setting them aside"
                     elif child.dep_ in ("dep", "parataxis") and S.new_clause(child) and not narrated \
                             or (child.dep_ == "conj" and (imperative or not narrated and S.comma_splice(child))) \
+                            or (child.dep_ == "csubj" and imperative and S.comma_before(child, tok)) \
                             or (child.dep_ in ("conj", "acomp") and S.main_after_subordinate(child)) \
                             or S.conditioned_conjunct(child, self.lex) \
                             or (imperative and (S.leading_command(child) or S.run_on_command(child))):

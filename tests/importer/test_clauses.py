@@ -513,3 +513,41 @@ def test_a_command_with_its_own_condition_behind_a_statement_is_read(parse):
     """"..., the bread is/ROOT done, and if it stays dented, bake/conj it ...": the conjunct commands."""
     found = parse("Press the loaf; if it springs back, the bread is done, and if it stays dented, bake it for five more minutes.")
     assert [i.verb.lemma for i in found] == ["press", "bake"] and found[1].time.value == 5
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the parser's root inside the leading condition ("the board looks/ROOT soft") states nothing
+    ("If it is flaking or the board looks soft, sand the patch lightly and paint it.", ["sand", "paint"]),
+    # a condition with no comma whose verb the tagger read as a noun, made the command's subject
+    ("if one cracks just glue the pieces back together.", ["glue"]),
+    ("when its finished add the rinse aid.", ["add"]),
+    # ... or a base form with no subject behind the condition's subject and verb
+    ("if your elbows feel sore take the brace off, it only takes a minute", ["take_off"]),
+    # (a noun that is a verb only rarely is a real subject: "feel" is the condition's, no command)
+    ("if your knuckles feel loose take the tape off and start again, its worth the extra minute", ["take_off", "start"]),
+])
+def test_the_command_behind_a_leading_condition_is_read(parse, text, expected):
+    assert [i.verb.lemma for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text", [
+    "GARDEN HOSE REEL - CARE INSTRUCTIONS",         # a heading in capitals, whatever its punctuation
+    "BOAT CARE: SANDING THE DECK",
+    "Kit contents: glue stick, brush, sanding pads.",   # a list named by its label's last word
+    "Pack contents: charger, power adapter, two cables.",
+    "In the box: charger, power adapter, two cables.",
+    "You will also need: a saw, a 3/4 in. (19 mm) spade bit and a ruler.",
+])
+def test_headings_and_lists_of_parts_give_no_command(parse, text):
+    assert parse(text) == ()
+
+
+def test_a_label_of_advice_or_of_a_part_still_heads_its_command(parse):
+    assert [i.verb.lemma for i in parse("Note: wipe the nozzle after each use.")] == ["wipe"]
+    assert [i.verb.lemma for i in parse("The box: check that you have four pegs and a mallet.")] == ["check"]
+
+
+def test_a_prohibition_behind_a_comma_is_a_command_of_its_own(parse):
+    """", and dont fold/conj<rolled it up tight": a negated base form behind a comma, hung on a participle."""
+    found = parse("store it rolled up or lying flat, and dont fold it up tight, the creases stay forever")
+    assert [(i.verb.lemma, i.negated) for i in found] == [("fold_up", True)]

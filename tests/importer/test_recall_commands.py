@@ -445,3 +445,13 @@ def test_doing_again_a_verb_wordnet_lacks_has_the_verb_s_senses(importer, text, 
 def test_household_verbs_map_to_actions(importer, text, action):
     ins, *_ = _commands(importer, text)
     assert ins.action == action
+
+
+@pytest.mark.parametrize("text, prep", [
+    ("Tie the goat to the stake.", ("to", ("stake",))),
+    ("Hang the bucket over the stake.", ("over", ("stake",))),
+])
+def test_a_landmark_with_a_sense_of_an_artifact_is_a_place(importer, text, prep):
+    """"stake" is first a share and a marker (no place), but also a post driven into the ground."""
+    (ins,) = _commands(importer, text)
+    assert prep in {(p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps}

@@ -554,9 +554,17 @@ def test_each_other_and_one_another_are_no_landmarks(parse, text, expected):
 @pytest.mark.parametrize("text, expected", [
     ("Put the cups in the sink or in the dishwasher.", ("put", ("cup",), frozenset({("in", ("sink", "dishwasher"))}))),
     ("Never stand on a stool or on the top step of a ladder.", ("stand", (), frozenset({("on", ("stool", "step"))}))),
+    # the repeated preposition hung below the first phrase ("or with/conj<rubbing", "and on/conj<go")
+    ("Wipe the probe with rubbing alcohol or with soap and cool water, then dry it.",
+     ("wipe", ("probe",), frozenset({("with", ("rubbing_alcohol", "soap", "water"))}))),
+    ("Spray oil on the bolts where they go into the frame and on the hinge.",
+     ("spray", ("oil",), frozenset({("on", ("bolt", "hinge"))}))),
+    # ... or hung on the verb behind "or"
+    ("Clean the cut with a pad soaked in saline or with a mild antiseptic.",
+     ("clean", ("cut",), frozenset({("with", ("pad", "antiseptic"))}))),
 ])
 def test_a_preposition_repeated_for_a_second_landmark_is_one_phrase(parse, text, expected):
-    (ins,) = parse(text)
+    ins, *_ = parse(text)
     assert _core(ins) == expected
 
 
