@@ -775,6 +775,8 @@ class SemanticParser:
             return      # "leave them on the counter to air/pobj for an hour": how long they air
         if word in ("about", "around", "roughly") and landmarks and all(S.distance_measure(lm) for lm in landmarks):
             return      # "cut off a piece about the size of a tennis ball": how big, no place
+        if word not in ("to", "into", "up_to") and landmarks and all(S.counted_length(lm) for lm in landmarks):
+            return      # "cut the tips off at about 5 feet", "mount it between 5 and 10 feet up": how high
         for lm in [lm for lm in landmarks if S.reciprocal(lm)]:
             # "lay the slices next to each other on the plate": no landmark, the plate is the action's
             landmarks.remove(lm)

@@ -68,6 +68,10 @@ def unit_of(tok: Token) -> Unit | None:
                               for c in tok.children) or tok.tag_ == "NNS" and not any(
                     c.dep_ in ("det", "poss", "nummod", "amod") for c in tok.children)
                 return Unit(unit.name, "indefinite") if counted else None
+            if unit.kind == "length":
+                # "3 feet of rope", "about 2 m": a length counted by a number (not "the foot of the bed")
+                counted = any(c.dep_ in ("nummod", "quantmod") or c.like_num for c in tok.children)
+                return Unit(unit.name, "amount") if counted else None
             return unit
     return None
 

@@ -209,6 +209,14 @@ def distance_measure(tok: Token) -> bool:
         and any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
 
 
+def counted_length(tok: Token) -> bool:
+    """"at about 5 feet (1.5 m)", "between 5 and 10 feet": a number of a length unit with no stuff
+    behind "of" -- how high or how far, no landmark."""
+    unit = Q.unit_of(tok)
+    return unit is not None and unit.name in _LENGTHS and any(c.like_num for c in tok.subtree if c.i < tok.i) \
+        and not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
+
+
 def target_measure(tok: Token) -> bool:
     """"trim the wick to/quantmod 1/4 inch/dobj": the length it is cut to, an amount."""
     unit = Q.unit_of(tok)

@@ -72,6 +72,9 @@ def test_condition_gives_one_instruction(parse):
     ("Crack 3 eggs into the bowl.", "egg", [(3.0, None, "piece")]),
     ("Fill the jug 3/4 full with juice.", "jug", [(0.75, None, "full")]),
     ("Preheat the oven to 350 degrees F (175 degrees C).", "oven", [(350.0, None, "fahrenheit"), (175.0, None, "celsius")]),
+    # a length a number counts measures the thing behind "of"
+    ("Unwind 6 feet of the hose.", "hose", [(6.0, None, "foot")]),
+    ("Cut 2 m of ribbon.", "ribbon", [(2.0, None, "meter")]),
 ])
 def test_amounts(parse, text, obj, amounts):
     (ins,) = parse(text)
@@ -232,3 +235,10 @@ def test_fill_levels_in_words_and_figures(text, level):
     (ins,) = get_importer().parser.parse_step(text).instructions
     assert [(q.unit, round(q.value, 3)) for q in ins.quantities] == [("full", round(level, 3))]
 
+
+def test_a_foot_no_number_counts_is_a_thing_and_a_counted_length_no_place(parse):
+    """"the foot of the bed" is a place; "at about 5 feet" says how high, it names no landmark."""
+    (ins,) = parse("Fold the blanket at the foot of the bed.")
+    assert _landmarks(ins) == {("at", ("foot",))}
+    (ins,) = parse("Snip the stems off just above a leaf at about 4 feet (1.2 m).")
+    assert _landmarks(ins) == {("above", ("leaf",))}
