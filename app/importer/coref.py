@@ -79,6 +79,7 @@ W_ACTION = 1.0      # the ontology's preference for the objects of the verb's ac
 W_ABSORBED = 1.5    # a seasoning just added: "add 2 teaspoons of sugar and heat it" heats the milk
 _ADDING = frozenset({"add", "sprinkle", "scatter", "stir", "mix", "whisk", "fold", "beat", "dust", "season"})
 _WORKING = frozenset({"stir", "mix", "whisk", "fold", "beat"})
+REFUSED = frozenset({"use"})       # a negated "use" names tools and stuff kept away from the thing
 _SEASONING = "flavorer.n.01"
 W_SIDE = 0.5        # a side of a thing ("brush the tops with egg; bake them"): the thing is meant more often
 _SIDES = frozenset({"top", "bottom", "side", "front", "back", "underside", "surface", "half", "outside", "inside",
@@ -276,6 +277,9 @@ class Resolver:
         # (nor a setting turned up or down: "turn the heat down and let it simmer" is no heat simmering)
         found = [c for c in found if not (c.role in ("object", "member") and any(
             self.lex.has_noun(o.noun.lemma) and self._abstract(o.noun.lemma, 2, _UNTOUCHABLE) for o in c.objs))]
+        # (nor what a negated "use" refused, however it is named again: "don't use a washing machine")
+        refused = {o.noun.lemma for x in b.earlier if x.negated and x.lemma in REFUSED for o in x.objects}
+        found = [c for c in found if not all(o.noun.lemma in refused for o in c.objs)]
         return sorted(found, key=lambda c: c.age)
 
     def _named_by(self, instrs: list[_Instr]) -> list[Candidate]:
@@ -307,7 +311,9 @@ class Resolver:
             # (what is poured or ladled into a thing is stuff, whatever its class: "pour the puree into the bag")
             stuff = lambda o: onto or (into or covered) and (   # noqa: E731
                 self._stuff(o) or bool(_SOME & set(o.adjectives)) or x.lemma in _POURING)
-            group = tuple(x.objects)
+            # ("don't use hot water or a washing machine, and don't wring it out": what is not used is
+            # not handled -- but where it is not used is: "never use sunscreen on babies; keep them ...")
+            group = () if x.negated and x.lemma in REFUSED else tuple(x.objects)
             added = [self._seasoning_added(x, o, numbers) for o in group]
             if len(group) > 1:
                 found.append(Candidate(group, True, "member" if removed else "object", age, all(map(stuff, group)),
@@ -337,7 +343,10 @@ class Resolver:
             return obj
         # (named in full now and then, by the head mostly: "Bake Chicken Wings ... bake the wings")
         whole = len(re.findall(r"\b" + r"[\s-]".join(map(re.escape, [*modifiers, head])), text))
+        # ("wetsuits": the compound written as one word, in which the head is no word of its own)
+        closed = len(re.findall(r"\b" + "".join(map(re.escape, [*modifiers, head])), text))
         alone = len(re.findall(rf"\b{re.escape(head)}(?:e?s)?\b", text)) - whole
+        whole += closed
         if alone <= whole:
             return obj
         return replace(obj, noun=Word(head, obj.noun.pos, plural=obj.noun.plural))

@@ -32,7 +32,7 @@ from spacy.tokens import Span, Token
 from app.importer import complements as C
 from app.importer import quantity as Q
 from app.importer import syntax as S
-from app.importer.coref import FILLING
+from app.importer.coref import FILLING, REFUSED
 from app.importer.lexicon import Lexicon, phrase_words
 from app.importer.objects import ObjectBuilder
 from app.importer.types import Instr, Obj, Prep, Quant, Word
@@ -150,7 +150,7 @@ class SemanticParser:
             for x in [b] + [self._gapped(b, noun, preps, ante, where) for noun, preps in b.gaps]:
                 built.append(x)
                 mine.append(x)
-            if b.objects:
+            if b.objects and not (b.negated and b.lemma in REFUSED):    # (what is not used is no antecedent)
                 group = tuple(replace(o, coref=False) for o in b.objects) if len(b.objects) > 1 else ()
                 # (what the previous step named stays in view behind it: "Fry/NNP them ..., then pour
                 # in the water", read again, is about the dumplings of the step before)

@@ -441,6 +441,10 @@ def test_the_title_s_compound_is_named_as_the_steps_name_it_most_often():
     steps = ["Soak them in salted water for an hour, so that the chicken wings stay juicy.",
              "Dry the chicken wings and lay the wings on a rack."]
     assert _objects_per_step("How to Bake Chicken Wings", steps)[0] == [("soak", ["chicken_wing"])]
+    # the compound written as one word names it in full too ("dishrack" for dish_rack)
+    steps = ["Empty it and soak it in hot soapy water.", "Scrub the dishrack with a brush.",
+             "Let the rack dry upside down."]
+    assert _objects_per_step("How to Clean a Dish Rack", steps)[0] == [("empty", ["dish_rack"]), ("soak", ["dish_rack"])]
 
 
 def test_what_one_tastes_or_eats_is_a_food_not_the_pan_named_last():
@@ -532,6 +536,13 @@ def test_him_or_her_names_the_pet_named_steps_before_not_the_things_handled_sinc
     assert per_step[2][-1] == ("let", ["kitten"])
     assert per_step[3] == [("stroke", ["kitten"]), ("close", ["door"])]
 
+
+def test_what_a_negated_use_refuses_is_no_referent(parser):
+    """"Don't use bleach or a scrubbing pad on the lid": the things not used are kept away from the
+    thing cleaned; "it" behind them is the lid (in the step) or what came before (in the next)."""
+    assert _referent(parser, "Don't use bleach or a scrubbing pad on the lid, and never soak it.") == [("lid", True)]
+    before = parser.parse_step("Rinse the swimsuit in cold water.")
+    assert _referent(parser, "Do not use a dryer; hang it on a line instead.", before.antecedent) == [("swimsuit", True)]
 
 
 def test_the_trace_records_every_candidate_with_the_terms_that_scored_it(parser):
