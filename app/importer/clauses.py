@@ -636,6 +636,14 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
             and doc[t.i + 2].lower_ in ("you", "it", "they", "we", "i"))
         if not objected and _like_its_partner(t, parser.lex) or (t.dep_ == "conj" and t.head.tag_ in ("JJ", "VBN", "VBG")):
             continue    # "with salt and pepper", "browned and tender": coordinated words of one kind
+        after = doc[t.i + 2] if t.i + 2 < sent.end else None
+        if t.dep_ == "conj" and t.head.pos_ in ("NOUN", "PROPN") and nxt is not None and (
+                nxt.pos_ == "CCONJ" and after is not None
+                and (after.pos_ in ("DET", "ADJ", "NUM") or parser.lex.mostly_noun(after.lower_))
+                or nxt.pos_ == "NOUN" and parser.lex.mostly_noun(t.lower_)):
+            # "don't use soap, bleach/conj<soap or dish/conj<bleach detergent": members of a list the next
+            # noun goes on with, a noun mostly before a noun (not "wash the cups, rinse and dry them")
+            continue
         if any(a.pos_ in ("VERB", "AUX") and a.dep_ in _CLAUSES for a in t.ancestors):
             continue    # "... to loosen up the grime and grease": inside a clause of its own
         # behind "then", or right before a phrase ("and season with salt"), the modal cue may decide

@@ -473,7 +473,11 @@ class SemanticParser:
                 some_stuff = bool(pobjs) and all(w - {"the"} for w in said)
                 # "brush on a coat of varnish": an amount of stuff right behind is what goes on
                 coat = p.lower_ == "on" and p.i == verb.i + 1 and bool(pobjs) and all(S.content(c).i != c.i for c in pobjs)
-                if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal)) or (
+                # (not behind the thing the parser read as an adverb and another phrase: "slip each
+                # end/npadvmod into the eyelet on the same side" slips the end)
+                behind = any(c.dep_ == "npadvmod" and c.pos_ == "NOUN" and c.i < p.i for c in verb.children) \
+                    and any(q.dep_ == "prep" and q.i < p.i for q in verb.children)
+                if (p.lower_ in _PARTICLE_PREPS and self.lex.phrasal(phrasal) and not behind) or (
                         # "plug in vacuum": a verb that takes no place, its particle right behind it
                         p.lower_ == "in" and p.i == verb.i + 1 and pobjs and self.lex.phrasal(phrasal)
                         and not self.lex.takes_place(lemma)) or (
@@ -525,6 +529,9 @@ class SemanticParser:
             prep_toks += [p for c, d in zip(found, dobjs) if d.i != c.i for p in c.children if p.dep_ == "prep"]
         if not dobjs:   # "preheat oven/RB to 400 degrees": a bare noun right behind the verb is no adverb
             dobjs = [c for c in verb.children if c.dep_ == "advmod" and c.i == verb.i + 1 and self.lex.only_noun(c.lower_)]
+        if not dobjs:   # "measure your back/advmod from ...": a noun with its possessive right behind the verb
+            dobjs = [c for c in verb.children if c.dep_ == "advmod" and c.pos_ == "NOUN" and c.left_edge.i == verb.i + 1
+                     and any(d.dep_ == "poss" and d.i == verb.i + 1 for d in c.children)]
         return lemma, dobjs, small, loose
 
     def _finish(self, b: _Instr, verb: Token, prep_toks: list[Token], ante: Obj | None) -> _Instr | None:

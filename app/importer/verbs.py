@@ -172,7 +172,9 @@ class VerbFinder:
                 queue.extend((g, False) for c in tok.children if c.tag_ == "VBG" and c.i > tok.i
                              and c.dep_ in ("advcl", "xcomp", "conj") for g in c.children if S.after_participle(g, c))
                 # a verb the parser coordinated with a noun of this phrase: "slice in half, quarters, or leave"
+                # (not a noun mostly, before a noun: "soap, bleach or dish/VB detergent" lists a dish soap)
                 queue.extend((d, False) for d in tok.subtree if d.dep_ == "conj" and d.pos_ == "VERB"
+                             and not (self.lex.mostly_noun(d.lower_) and d.i + 1 < len(d.doc) and d.doc[d.i + 1].pos_ == "NOUN")
                              and (d.head.pos_ in ("NOUN", "PROPN", "NUM") and not S.inside_clause(d.head, tok)
                                   and (not self.lex.same_kind(d, d.head)     # "glass and mirror/VBP cleaner"
                                        or S.clause_behind_comma(d))   # ("with the back facing you, and clip or pin the edges")

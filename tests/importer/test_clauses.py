@@ -551,3 +551,13 @@ def test_a_prohibition_behind_a_comma_is_a_command_of_its_own(parse):
     """", and dont fold/conj<rolled it up tight": a negated base form behind a comma, hung on a participle."""
     found = parse("store it rolled up or lying flat, and dont fold it up tight, the creases stay forever")
     assert [(i.verb.lemma, i.negated) for i in found] == [("fold_up", True)]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # nouns of a list the tagger read as commands: "bleach/NN" before "or", "dish/VB" before a noun
+    ("Never use soap, bleach or dish detergent on the wooden board.", ["use"]),
+    # (a verb before "and" and another verb is a command of its own)
+    ("Wash the cups, rinse and dry them.", ["wash", "rinse", "dry"]),
+])
+def test_members_of_a_list_of_things_are_no_commands(parse, text, expected):
+    assert [i.verb.lemma for i in parse(text)] == expected

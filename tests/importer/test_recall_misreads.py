@@ -210,3 +210,14 @@ def test_on_right_behind_the_verb_before_more_of_a_stuff_is_its_particle(parse):
     assert _core(spray) == ("spray", ("oil",), frozenset())
     (walk,) = parse("Walk on the grass barefoot.")
     assert _core(walk) == ("walk", (), frozenset({("on", ("grass",))}))
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "your back/advmod": a noun with its possessive right behind the verb is the thing measured
+    ("Measure your back from the neck to the waist.", ("measure", ("back",))),
+    # "each end/npadvmod": no "slip on" of the side named behind the first phrase
+    ("slip each end into the top hole on the same side to form a loop", ("slip", ("end",))),
+])
+def test_a_thing_the_parser_read_as_an_adverb_is_the_object(parse, text, expected):
+    (ins,) = parse(text)
+    assert (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects)) == expected
