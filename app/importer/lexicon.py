@@ -23,6 +23,15 @@ PHYSICAL = frozenset({"noun.artifact", "noun.food", "noun.substance", "noun.obje
 _NAMED_KINDS = frozenset({"noun.communication", "noun.substance", "noun.food", "noun.group", "noun.act",
                           "noun.state", "noun.attribute"})
 _MENTAL_NOUNS = frozenset({"noun.cognition", "noun.feeling", "noun.motive", "noun.communication"})
+# a mark made on a surface, or a written symbol: a place one can point at ("onto the mark", "to the symbol")
+_MARKS = ("mark.n.04", "symbol.n.01")
+_MARK_PREPS = frozenset({"on", "onto", "at", "to", "into", "over", "above", "below", "under", "against", "with", "along"})
+
+
+def visible_mark(wn, lemma: str) -> bool:
+    """Some of the word's first four noun senses is a mark made on a surface or a written symbol."""
+    marks = {wn.synset(m) for m in _MARKS}
+    return any(marks & ({s} | set(s.closure(lambda x: x.hypernyms()))) for s in wn.synsets(lemma, "n")[:4])
 _PLACELESS_VERBS = frozenset({"verb.change", "verb.cognition", "verb.perception", "verb.consumption",
                               "verb.social", "verb.communication", "verb.emotion", "verb.competition"})
 # verbs of seeking or perceiving, and of doing again: their "for" phrase names what is sought or
@@ -545,8 +554,8 @@ class Lexicon:
                       and not (prep == "to" and names[0] == "noun.person") or prep == "for"):
             # ("check the forecast for your destination": whose, not what is sought)
             return True
-        if all(n in _MENTAL_NOUNS for n in names):       # "keep in mind", "to taste", "to your liking"
-            return True
+        if all(n in _MENTAL_NOUNS for n in names) and not (prep in _MARK_PREPS and visible_mark(self.wn, lemma)):
+            return True     # "keep in mind", "to taste", "to your liking" (but "press it onto the mark")
         if prep in ("for", "per") and (names[0] in ("noun.person",) or lemma == "person"):
             return True
         if prep in ("in", "at") and (names[0] == "noun.shape" or lemma in phrase_words()["manner"]) \

@@ -31,7 +31,7 @@ import re
 from dataclasses import replace
 
 from app.importer.complements import CONTINUING
-from app.importer.lexicon import DIRECTIONS, PHYSICAL, phrase_words, verb_stem
+from app.importer.lexicon import DIRECTIONS, PHYSICAL, phrase_words, verb_stem, visible_mark
 from app.importer.sense_context import ContextModel, context_words
 from app.importer.sense_counts import COUNTS_PATH, STUFF, SenseCounts, concept_kind, prep_key, train
 from app.importer.types import Instr, Obj, Prep, Word
@@ -419,10 +419,11 @@ class SenseDisambiguator:
         through a hypernym: "the gaps between the cheeses" are spaces)."""
         # ("check for doneness": a word WordNet lacks that is built as a quality -- "-ness" -- names none)
         return bool(p.objects) and all(
+            not visible_mark(self.wn, o.noun.lemma) and (
             o.noun.synset is None and o.noun.lemma.endswith(_QUALITY_ENDINGS) or
             o.noun.synset is not None and self.wn.synset(o.noun.synset).lexname() in _NO_PLACE
             and not any(self._household(c) or self._household_kind(c) or self.wn.synset(c).lexname() in ("noun.artifact", "noun.object")
-                        for c in o.noun.candidates[:3]) for o in p.objects)
+                        for c in o.noun.candidates[:3])) for o in p.objects)
 
     def _household_kind(self, synset: str) -> bool:
         """A kind of a household thing right above it ("opening" under "space")."""

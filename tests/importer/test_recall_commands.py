@@ -455,3 +455,19 @@ def test_a_landmark_with_a_sense_of_an_artifact_is_a_place(importer, text, prep)
     """"stake" is first a share and a marker (no place), but also a post driven into the ground."""
     (ins,) = _commands(importer, text)
     assert prep in {(p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps}
+
+
+@pytest.mark.parametrize("text, prep", [
+    ("Press the tip of the drill onto the mark.", ("onto", ("mark",))),
+    ("Turn the knob to the padlock symbol.", ("to", ("symbol",))),
+])
+def test_a_mark_made_on_a_surface_is_a_place(importer, text, prep):
+    """"mark" and "symbol" are first a grade and a sign (thoughts, words), but a mark on a surface or a
+    printed symbol is where a thing is pressed or turned to; "keep in mind" stays no place."""
+    (ins,) = _commands(importer, text)
+    assert prep in {(p.word, tuple(o.noun.lemma for o in p.objects)) for p in ins.preps}
+
+
+def test_a_thought_is_still_no_place(importer):
+    (ins,) = _commands(importer, "Keep the timer in mind.")
+    assert ins.preps == ()
