@@ -407,14 +407,15 @@ def _statement(sent: Span, lex) -> bool:
     # leading condition states nothing; the command behind its comma is the sentence's)
     condition = _leading_condition(sent, opener, lex)
     # ("Damp/VB soil cuts/NNS cleanly": the subject's adjective the tagger took for the command)
-    return any((t.i > condition or condition == sent.start) and (t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) and (led is None or t.i != led.i)
-                                     or passive(t) or plural_subject(t)) for t in sent) \
-        or S.adjective_subject_statement(sent[0], lex)
+    stating = (t for t in sent if t.i > condition or condition == sent.start)
+    return any(t.tag_ == "MD" and t.head.dep_ == "ROOT" or predicate(t) and (led is None or t.i != led.i)
+               or passive(t) or plural_subject(t) for t in stating) or S.adjective_subject_statement(sent[0], lex)
 
 
 def _leading_condition(sent: Span, opener: Token | None, lex) -> int:
-    """Where the sentence's command starts behind a leading condition ("If ..., sand ..."): the
-    base-form verb right behind the condition's first comma; else the sentence's start."""
+    """Where the sentence's command starts behind a leading condition: the base-form verb right
+    behind the condition's first comma ("If ..., sand ..."), or the one a condition with no comma
+    runs into ("if one bursts just scoop it out"); else the sentence's start."""
     if opener is None or opener.lower_ not in S.CONDITION_MARKS - {"for", "as"}:
         return sent.start
     bare = _behind_bare_condition(sent, opener, lex)

@@ -28,6 +28,7 @@ _MARKS = ("mark.n.04", "symbol.n.01")
 _MARK_PREPS = frozenset({"on", "onto", "at", "to", "into", "over", "above", "below", "under", "against", "with", "along"})
 
 
+@functools.lru_cache(maxsize=4096)
 def visible_mark(wn, lemma: str) -> bool:
     """Some of the word's first four noun senses is a mark made on a surface or a written symbol."""
     marks = {wn.synset(m) for m in _MARKS}
