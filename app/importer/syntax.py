@@ -198,11 +198,16 @@ def verb_ending_compound(noun: Token, lex: Lexicon) -> Token | None:
     return next((c for c in noun.children if c.dep_ in ("compound", "amod") and c.i == noun.i - 1 and c.pos_ == "NOUN"), None)
 
 
+def _numbered_length(tok: Token) -> bool:
+    """A length unit a number before it counts ("12 inches", "about 5 feet")."""
+    unit = Q.unit_of(tok)
+    return unit is not None and unit.name in _LENGTHS and any(c.like_num for c in tok.subtree if c.i < tok.i)
+
+
 def distance_measure(tok: Token) -> bool:
     """"hold the wand about 12 inches/dobj from the surface": how far from a place, an amount; "break off
     pieces the size/dobj of a golf ball": how big, a comparison -- neither a second thing."""
-    unit = Q.unit_of(tok)
-    if unit is not None and unit.name in _LENGTHS and any(c.like_num for c in tok.subtree if c.i < tok.i):
+    if _numbered_length(tok):
         return any(c.dep_ == "prep" and c.lower_ == "from" or c.dep_ == "advmod" and c.lower_ in ("away", "apart")
                    for c in tok.children)
     return tok.lemma_.lower() in _SIZE_NOUNS and any(c.dep_ == "det" and c.lower_ == "the" for c in tok.children) \
@@ -212,9 +217,7 @@ def distance_measure(tok: Token) -> bool:
 def counted_length(tok: Token) -> bool:
     """"at about 5 feet (1.5 m)", "between 5 and 10 feet": a number of a length unit with no stuff
     behind "of" -- how high or how far, no landmark."""
-    unit = Q.unit_of(tok)
-    return unit is not None and unit.name in _LENGTHS and any(c.like_num for c in tok.subtree if c.i < tok.i) \
-        and not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
+    return _numbered_length(tok) and not any(c.dep_ == "prep" and c.lower_ == "of" for c in tok.children)
 
 
 def target_measure(tok: Token) -> bool:
