@@ -296,8 +296,38 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         if _accepted(retry[len(built):], physical=parser.lex.physical):
             built[:] = retry
             return again
+    if split:
+        cut = _first_piece(parser, sent, verb, delta, built, ante)
+        if cut is not None:
+            built[:], found = cut
+            return found
     built[:] = trial
     return found
+
+
+def _first_piece(parser: SemanticParser, sent: Span, verb: Token, delta: int, built: list[_Instr],
+                 ante: Obj | None) -> tuple[list[_Instr], Obj | None] | None:
+    """``built`` plus the commands of the sentence read in two pieces at the first comma behind its
+    first command, which the parse of the whole missed and the parse of its piece alone finds
+    ("unscrew/RB the pot, take out the funnel ...", "season/NN 1 1/2 lbs of chicken thighs with cajun
+    seasoning, cut them ..."); None when the piece alone has no command acting on a thing either."""
+    # (at a comma a command follows, not one of a list: "tip in the tomatoes, the thyme and the salt, return ...")
+    cut = next((t for t in sent if t.i > verb.i + 1 and t.text in (",", ";", ":") and t.i + 2 < sent.end
+                and sent.doc[t.i + 1].is_alpha and parser.lex.is_base_verb(sent.doc[t.i + 1].lower_)), None)
+    if cut is None:
+        return None
+    found = list(built)
+    again = ante
+    for s in _piece_sents(parser, sent.doc.text[verb.idx:cut.idx]):
+        again = _clause(parser, s, delta + verb.idx, found, again, split=False)
+    head = next((b for b in found[len(built):] if b.offset == delta + verb.idx), None)
+    if head is None or not any(parser.lex.physical(w) for w in _arguments(head)):
+        return None
+    rest = sent.doc[cut.i + 1:sent.end]
+    start = rest[0].idx
+    for s in _piece_sents(parser, sent.doc.text[start:sent.end_char]):
+        again = _clause(parser, s, delta + start, found, again)
+    return found, again
 
 
 def _reread_behind_cue(parser: SemanticParser, sent: Span, verb: Token, delta: int, built: list[_Instr],

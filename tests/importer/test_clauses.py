@@ -561,3 +561,20 @@ def test_a_prohibition_behind_a_comma_is_a_command_of_its_own(parse):
 ])
 def test_members_of_a_list_of_things_are_no_commands(parse, text, expected):
     assert [i.verb.lemma for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # the parse of the whole sentence has nothing at the first verb ("season/NN 2 lbs/nsubj ... cut/VBD them");
+    # read alone up to the comma before the next command, the piece is that command
+    ("season 2 lbs of pork chops with dry rub, cut them into strips and fry them in the same oil",
+     ["season", "cut", "fry"]),
+    # (the cut is where a command follows, not inside the list of what is tipped in)
+    ("Tip in the beans and their liquid, the garlic and a pinch of salt, return the sausages to the pan and cover it.",
+     ["tip", "return", "cover"]),
+])
+def test_a_first_command_the_whole_parse_missed_is_read_from_its_piece(parse, text, expected):
+    found = parse(text)
+    assert [i.verb.lemma for i in found] == expected
+    if expected[0] == "tip":
+        assert [o.noun.lemma for o in found[0].objects] == ["bean", "liquid", "garlic", "salt"]
+        assert [o.noun.lemma for o in found[2].objects] == ["pan"]     # "cover it": the pan, not the salt
