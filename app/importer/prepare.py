@@ -13,7 +13,9 @@ character offset still points into the original text):
 * words the parser attached wrongly are re-attached: a noun it made a modifier, a verb or an
   adjective ("the royal icing/VBG", "a dishcloth/JJ flat"), an adjective it made the object ("a
   light/JJ, even mist"), a command verb it joined to a landmark ("over the salad and scatter/NN
-  grated Romano").
+  grated Romano"), a member of a later command's list it made a second object of the first ("put the
+  horseradish in a bowl and stir in the vinegar, the salt/dobj<put and the sugar"); ", one section at a
+  time" is how things are taken, no thing.
 """
 from __future__ import annotations
 
@@ -157,6 +159,15 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
         if t.idx in misread and t.dep_ in ("ccomp", "xcomp", "advcl", "dep") and t.head.pos_ == "VERB" \
                 and t.head.i < t.i and not any(c.dep_ == "dobj" for c in t.head.children):
             t.dep_ = "dobj"     # "Peel the garlic cloves/VBZ/ccomp": the compound is the verb's object
+    for t in doc:
+        if t.dep_ in ("dobj", "conj", "appos") and _taken_in_turn(t):
+            t.dep_, t.head = "npadvmod", next((a for a in t.ancestors if a.pos_ == "VERB"), t.head)
+            continue
+        member = _list_member_beyond_conjunct(t)
+        if member is not None:
+            # "Put the horseradish in a bowl and stir in the vinegar, the salt/dobj<Put and the sugar":
+            # the list goes on behind the later command's last thing
+            t.dep_, t.head = "conj", member
     if keep:
         at = {t.idx: t for t in doc}
         for t in doc:
@@ -218,6 +229,31 @@ def _lowercase_initial_verbs(lex: Lexicon, doc: Doc) -> str:
             low = first.lower_ if first.is_upper else first.text[0].lower() + first.text[1:]
             chars[first.idx:first.idx + len(first.text)] = list(low)
     return "".join(chars)
+
+
+def _list_member_beyond_conjunct(t):
+    """A second object of a verb behind the verb's later conjunct, right behind a comma or "and"
+    ("Put the horseradish/dobj in a bowl and stir in the vinegar, the salt/dobj<Put"): the next
+    member of the list of the conjunct's last thing (its object, or the landmark of its "in")."""
+    verb = t.head
+    if t.dep_ != "dobj" or verb.pos_ != "VERB" or t.left_edge.i == 0 or _taken_in_turn(t) \
+            or t.doc[t.left_edge.i - 1].lower_ not in (",", "and") \
+            or not any(c.dep_ == "dobj" and c.i < t.i for c in verb.children):
+        return None
+    for w in sorted((c for c in verb.children if c.dep_ == "conj" and c.pos_ == "VERB" and verb.i < c.i < t.i),
+                    key=lambda c: -c.i):
+        things = [c for c in w.children if c.dep_ == "dobj"] + [
+            g for p in w.children if p.dep_ == "prep" and p.lower_ in ("in", "into") for g in p.children if g.dep_ == "pobj"]
+        last = max(things, key=lambda c: c.i, default=None)
+        if last is not None and last.i < t.i:
+            return last
+    return None
+
+
+def _taken_in_turn(t) -> bool:
+    """", one section at a time": how the things are taken, no thing of its own."""
+    return t.left_edge.i > 0 and t.doc[t.left_edge.i - 1].text == "," \
+        and [w.lower_ for w in t.doc[t.i + 1:t.i + 4]] == ["at", "a", "time"]
 
 
 def _verb_taken_for_conjunct(lex: Lexicon, t, after):

@@ -578,3 +578,18 @@ def test_a_first_command_the_whole_parse_missed_is_read_from_its_piece(parse, te
     if expected[0] == "tip":
         assert [o.noun.lemma for o in found[0].objects] == ["bean", "liquid", "garlic", "salt"]
         assert [o.noun.lemma for o in found[2].objects] == ["pan"]     # "cover it": the pan, not the salt
+
+
+@pytest.mark.parametrize("text, first, second", [
+    # the list of what is stirred in goes on where the parser made its members a second object of "put"
+    ("Put the grated ginger in a small bowl and stir in the vinegar, the salt and the sugar straight away.",
+     ("put", ("ginger",)), ("stir", ("vinegar", "salt", "sugar"))),
+    ("Melt the butter with the oil in a small pan and stir in the garlic, crushed, and a pinch of pepper.",
+     ("melt", ("butter",)), ("stir", ("garlic", "pepper"))),
+    # ", one section at a time": how the hair is braided, no thing brushed
+    ("Brush her hair with a little oil and braid the strands from the top down, one section at a time.",
+     ("brush", ("hair",)), ("braid", ("strand",))),
+])
+def test_a_list_member_the_parser_gave_the_first_command_stays_in_its_list(parse, text, first, second):
+    found = parse(text)
+    assert [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in found] == [first, second]
