@@ -66,12 +66,13 @@ _SPREADING = frozenset({"spread", "pour", "drizzle", "brush", "spoon", "smear", 
 W_NUMBER = 3.0      # "it" for a plural or a group, "them" for a singular
 W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
-ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named": 0.7, "named_place": 0.5, "landmark": 0.0, "member": 0.0,
+ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named_object": 0.8, "named": 0.7, "named_place": 0.5,
+        "landmark": 0.0, "member": 0.0,
         "topic": -0.3,     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
         "made": -0.3,      # what the title makes, in view once it is being made ("Make a Lasagna": "bake it")
         "animate": -0.3}   # the pet or person last named, for "him"/"her" however far back ("Let him go in")
 _UNAGED = frozenset({"topic", "made", "animate"})
-_NAMED = frozenset({"named", "named_place", "subject", "introduced"})    # roles of words named outside the commands
+_NAMED = frozenset({"named", "named_object", "named_place", "subject", "introduced"})    # roles of words named outside the commands
 TOPIC_AGE = 99      # (sorted behind every named thing: a tie goes to the named one)
 W_WANT = 2.0        # the verb wants kinds the candidate is none of (coref.tsv) ...
 W_AVOID = 2.0       # ... or avoids a kind it is
@@ -234,7 +235,10 @@ class Resolver:
                 head = S.coordination_head(t)
                 # (a place named there is less salient than a thing: "unroll the mat on the floor ..., don't
                 # soak it"; not what "for" or "of" names: "for an over-easy egg, flip it")
+                # (what a verb the parse has not built yet acts on outranks what it acts with: "Scrub/advcl the
+                # tray with the sponge, rinse/ROOT it": the tray)
                 role = "subject" if head.dep_ in ("nsubj", "nsubjpass") else "introduced" if _introduced(head) \
+                    else "named_object" if head.dep_ == "dobj" and head.head.pos_ == "VERB" \
                     else "named_place" if head.dep_ == "pobj" and head.head.lower_ in S.SPATIAL_PREPS else "named"
                 listed = [by_token[c.i] for c in S.coordinated(head) if c.i in by_token]
                 if t.i == head.i and len(listed) > 1:

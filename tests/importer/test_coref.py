@@ -558,3 +558,15 @@ def test_the_trace_records_every_candidate_with_the_terms_that_scored_it(parser)
     assert pronoun.lower_ == "it" and ins.objects[0].noun.lemma == "jug"
     scores = {c.objs[0].noun.lemma: sum(coref.WEIGHTS[k] * v for k, v in f.items()) for c, f in cands}
     assert max(scores, key=scores.get) == "jug" and scores["juice"] < scores["jug"]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "Scrub/advcl the pan with the sponge, rinse/ROOT it": the parse builds "rinse" before the command that
+    # names the pan, so both are words named before the pronoun; what a verb acts on outranks what it acts with
+    ("Scrub the pan with the sponge, rinse it under the tap and dry it with the towel.", ["pan", "pan", "pan"]),
+    ("Scrub the rack with the sponge, rinse it under the tap and dry it with the towel.", ["rack", "rack", "rack"]),
+    # (and a thing seen outranks the place it is on)
+    ("If you see the thorn on the side of the paw, pull it out gently with the tweezers.", ["thorn"]),
+])
+def test_what_a_verb_not_yet_built_acts_on_outranks_its_tool_and_place(parse, text, expected):
+    assert [i.objects[0].noun.lemma for i in parse(text)] == expected
