@@ -296,17 +296,18 @@ def _clause(parser: SemanticParser, sent: Span, delta: int, built: list[_Instr],
         if _accepted(retry[len(built):], physical=parser.lex.physical):
             built[:] = retry
             return again
-    if split:
-        cut = _first_piece(parser, sent, verb, delta, built, ante)
-        if cut is not None:
-            built[:], found = cut
-            return found
+    # (also in a piece of a sentence cut at its later commands: "tip/NN in the rice and the peas, spread them
+    # out ... and | stir-fry them")
+    cut = _first_piece(parser, sent, verb, delta, built, ante, split)
+    if cut is not None:
+        built[:], found = cut
+        return found
     built[:] = trial
     return found
 
 
 def _first_piece(parser: SemanticParser, sent: Span, verb: Token, delta: int, built: list[_Instr],
-                 ante: Obj | None) -> tuple[list[_Instr], Obj | None] | None:
+                 ante: Obj | None, split: bool = True) -> tuple[list[_Instr], Obj | None] | None:
     """``built`` plus the commands of the sentence read in two pieces at the first comma behind its
     first command, which the parse of the whole missed and the parse of its piece alone finds
     ("unscrew/RB the pot, take out the funnel ...", "season/NN 1 1/2 lbs of chicken thighs with cajun
@@ -326,7 +327,7 @@ def _first_piece(parser: SemanticParser, sent: Span, verb: Token, delta: int, bu
     rest = sent.doc[cut.i + 1:sent.end]
     start = rest[0].idx
     for s in _piece_sents(parser, sent.doc.text[start:sent.end_char]):
-        again = _clause(parser, s, delta + start, found, again)
+        again = _clause(parser, s, delta + start, found, again, split=split)
     return found, again
 
 

@@ -580,6 +580,16 @@ def test_a_first_command_the_whole_parse_missed_is_read_from_its_piece(parse, te
         assert [o.noun.lemma for o in found[2].objects] == ["pan"]     # "cover it": the pan, not the salt
 
 
+def test_a_first_command_missed_in_a_piece_cut_at_a_later_command_is_read_too(parse):
+    """"Tip/NN in the beans ..., spread them out ... and | stir-fry them": the piece before the later
+    command is read in two at its comma, so "them" are the beans and the corn, not the garlic of before."""
+    found = parse("Add the garlic and the ginger and cook them for a minute. Tip in the beans and the corn, "
+                  "spread them out over the hot pan with a spatula and stir-fry them for 2 minutes.")
+    assert [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in found][2:] == [
+        ("tip", ("bean", "corn")), ("spread_out", ("bean", "corn")), ("stir_fry", ("bean", "corn"))]
+
+
+
 @pytest.mark.parametrize("text, first, second", [
     # the list of what is stirred in goes on where the parser made its members a second object of "put"
     ("Put the grated ginger in a small bowl and stir in the vinegar, the salt and the sugar straight away.",
