@@ -236,7 +236,7 @@ def _list_member_beyond_conjunct(t):
     ("Put the horseradish/dobj in a bowl and stir in the vinegar, the salt/dobj<Put"): the next
     member of the list of the conjunct's last thing (its object, or the landmark of its "in")."""
     verb = t.head
-    if t.dep_ != "dobj" or verb.pos_ != "VERB" or t.left_edge.i == 0 or _taken_in_turn(t) \
+    if t.dep_ != "dobj" or verb.pos_ != "VERB" or t.left_edge.i == 0 \
             or t.doc[t.left_edge.i - 1].lower_ not in (",", "and") \
             or not any(c.dep_ == "dobj" and c.i < t.i for c in verb.children):
         return None
