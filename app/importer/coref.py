@@ -68,7 +68,9 @@ W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
 ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named_object": 0.8, "named": 0.7, "named_place": 0.5,
         "landmark": 0.0, "member": 0.0,
-        "topic": -0.3,     # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older
+        # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older: it outranks a
+        # thing named three commands back ("Undo the strap, step back and wait ... Hang it": the sleeping bag)
+        "topic": 0.2,
         "made": -0.3,      # what the title makes, in view once it is being made ("Make a Lasagna": "bake it")
         "animate": -0.3}   # the pet or person last named, for "him"/"her" however far back ("Let him go in")
 _UNAGED = frozenset({"topic", "made", "animate"})

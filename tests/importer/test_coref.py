@@ -424,6 +424,11 @@ def test_what_a_title_makes_is_the_referent_once_nothing_named_lately_fits():
     assert _objects_per_step("How to Make a Meat Loaf", steps)[-1] == [("bake", ["meat_loaf"])]
 
 
+def test_what_the_title_acts_on_outranks_a_thing_named_three_commands_back():
+    steps = ["Undo the strap, step back and wait for a few minutes.", "Hang it over the shower rail."]
+    assert _objects_per_step("How to Air a Sleeping Bag", steps)[-1] == [("hang", ["sleeping_bag"])]
+
+
 def test_the_title_s_compound_is_the_referent_as_the_steps_name_it():
     """"Soak an Air Plant" whose steps say "the plant": "shake it" shakes the plant, as a reader
     names it; where the steps say "air plant", the compound stays."""
