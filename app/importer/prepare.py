@@ -121,6 +121,13 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             if top is t and t.dep_ == "ccomp":
                 t.dep_ = "dobj"
         after = doc[t.i + 1] if t.i + 1 < len(doc) else None
+        verb = _verb_taken_for_modifier(lex, t)
+        if verb is not None:
+            # "Wash and hull/VBP/amod 1 cup/conj of strawberries": the second verb of the pair, its
+            # object the noun the parser made the first verb's conjunct
+            noun = t.head
+            t.dep_, t.head, t.pos_, t.tag_, t.lemma_ = "conj", verb, "VERB", "VB", t.lower_
+            noun.dep_, noun.head = "dobj", t
         verb = _bare_verb_taken_for_conjunct(lex, t, after)
         if verb is not None:
             # "into the bowl and press/NN/conj again until ...": a command with no object of its own
@@ -267,6 +274,16 @@ def _verb_taken_for_conjunct(lex: Lexicon, t, after):
             or not any(c.dep_ == "dobj" for c in after.children):
         return None
     return next((a for a in t.ancestors if a.pos_ == "VERB"), None)
+
+
+def _verb_taken_for_modifier(lex: Lexicon, t):
+    """The second verb of "VERB and VERB the thing" that the parser read as a modifier of the thing
+    it joined to the first verb ("Wash and hull/VBP/amod 1 cup/conj<Wash of strawberries")."""
+    if t.dep_ != "amod" or t.tag_ not in ("VB", "VBP") or t.i < 2 or t.doc[t.i - 1].lower_ != "and" \
+            or t.head.dep_ != "conj" or t.head.i <= t.i or t.head.head.i != t.i - 2 or t.head.head.pos_ != "VERB" \
+            or not lex.is_base_verb(t.lower_):
+        return None
+    return t.head.head
 
 
 def _bare_verb_taken_for_conjunct(lex: Lexicon, t, after):

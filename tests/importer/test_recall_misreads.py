@@ -221,3 +221,10 @@ def test_on_right_behind_the_verb_before_more_of_a_stuff_is_its_particle(parse):
 def test_a_thing_the_parser_read_as_an_adverb_is_the_object(parse, text, expected):
     (ins,) = parse(text)
     assert (ins.verb.lemma, tuple(o.noun.lemma for o in ins.objects)) == expected
+
+
+def test_a_second_verb_the_parser_made_a_modifier_of_the_thing_is_a_command(parse):
+    """"Wash and hull/VBP/amod 1 cup/conj<Wash of raspberries": both verbs act on the raspberries."""
+    wash, hull, *rest = parse("Wash and hull 1 cup of raspberries and slice them, and rinse a handful of cherries.")
+    assert [(i.verb.lemma, _nouns(i)) for i in (wash, hull)] == [("wash", ["raspberry"]), ("hull", ["raspberry"])]
+    assert [i.verb.lemma for i in rest] == ["slice", "rinse"]
