@@ -44,6 +44,9 @@ def _referent(parser, text, ante=None, at=-1, slot="object"):
     # a thing laid in it goes into the pan that holds the butter, not into the butter
     ("Melt the butter in a wide pan and lay the fish fillets in it.", "in", ["pan"]),
     ("Warm a little oil in the wok and arrange the prawns in it.", "in", ["wok"]),
+    # one pours into a strainer set over a pot, and fries in the fat just melted
+    ("Set the colander over the pot and pour the broth into it.", "into", ["colander"]),
+    ("Melt the butter in a small skillet and fry the mushrooms in it.", "in", ["butter"]),
     # a piece or a part is a thing one lays like any other, not the glue it was dipped in
     ("Dip a strip in the glue and lay it across the crack.", "object", ["strip"]),
     # recency and role still win where nothing speaks against them
