@@ -128,6 +128,17 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             noun = t.head
             t.dep_, t.head, t.pos_, t.tag_, t.lemma_ = "conj", verb, "VERB", "VB", t.lower_
             noun.dep_, noun.head = "dobj", t
+        if _noun_taken_for_verb(lex, t, after):
+            # "press the warm/JJ/dobj felt/VBD back into shape", "grease a loaf/dobj pan/VBP with oil":
+            # the word tagged as a verb is the thing, the object the parser found its modifier
+            verb = t.head
+            for c in [c for c in after.children if c.i > after.i]:
+                c.head = verb
+            for c in [c for c in t.children if c.i < t.i]:
+                c.head = after
+            after.dep_, after.head, after.pos_ = "dobj", verb, "NOUN"
+            after.tag_, after.lemma_ = ("NNS" if after.tag_ == "VBZ" else "NN"), after.lower_
+            t.dep_, t.head = ("amod" if t.tag_ == "JJ" else "compound"), after
         verb = _bare_verb_taken_for_conjunct(lex, t, after)
         if verb is not None:
             # "into the bowl and press/NN/conj again until ...": a command with no object of its own
@@ -261,6 +272,19 @@ def _taken_in_turn(t) -> bool:
     """", one section at a time": how the things are taken, no thing of its own."""
     return t.left_edge.i > 0 and t.doc[t.left_edge.i - 1].text == "," \
         and [w.lower_ for w in t.doc[t.i + 1:t.i + 4]] == ["at", "a", "time"]
+
+
+def _noun_taken_for_verb(lex: Lexicon, t, after) -> bool:
+    """A thing (a noun at least as often as a verb) tagged as an inflected verb right behind an object
+    with its article, which the parser took for the thing ("the warm/JJ felt/VBD", "a loaf pan/VBP");
+    not a participle behind a noun ("any brine left/VBN in the bowl")."""
+    if after is None or t.dep_ != "dobj" or t.head.pos_ != "VERB" or t.head.i > t.i or after in t.head.ancestors:
+        return False
+    tagged = after.tag_ in ("VBP", "VBZ") or after.tag_ in ("VBD", "VBN") and t.tag_ == "JJ"
+    word = after.lower_
+    return tagged and after.dep_ in ("dep", "acl", "ROOT", "conj", "ccomp") and any(c.dep_ == "det" for c in t.children) \
+        and not any(c.dep_ in ("nsubj", "dobj", "aux") for c in after.children) and lex.has_noun(word) \
+        and lex.tagged_count(word, "n") >= lex.tagged_count(word, "v") and lex.physical(lex.noun_lemma(word, word))
 
 
 def _verb_taken_for_conjunct(lex: Lexicon, t, after):

@@ -228,3 +228,16 @@ def test_a_second_verb_the_parser_made_a_modifier_of_the_thing_is_a_command(pars
     wash, hull, *rest = parse("Wash and hull 1 cup of raspberries and slice them, and rinse a handful of cherries.")
     assert [(i.verb.lemma, _nouns(i)) for i in (wash, hull)] == [("wash", ["raspberry"]), ("hull", ["raspberry"])]
     assert [i.verb.lemma for i in rest] == ["slice", "rinse"]
+
+
+@pytest.mark.parametrize("text, thing, phrases", [
+    ("Keep your fingers away from the steam and press the warm felt back into shape with your thumbs.", "felt",
+     {("into", ("shape",)), ("with", ("thumb",))}),
+    ("Grease a loaf pan with soft butter or oil.", "pan", {("with", ("butter", "oil"))}),
+    # a participle behind a noun stays a participle: the brine is what is poured
+    ("Pour any brine left in the bowl over the top.", "brine", {("over", ("top",))}),
+])
+def test_a_thing_tagged_as_a_verb_behind_its_adjective_is_the_object(parse, text, thing, phrases):
+    """"the warm/JJ felt/VBD", "a loaf pan/VBP": the word tagged as a verb is the thing acted on."""
+    ins = parse(text)[-1]
+    assert _core(ins)[1:] == ((thing,), frozenset(phrases))
