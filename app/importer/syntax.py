@@ -571,6 +571,25 @@ def consequence_command(verb: Token, lex=None) -> bool:
         c.dep_ in ("nsubj", "nsubjpass", "expl") or c.tag_ == "MD" for c in verb.head.children)
 
 
+def stray_conjunct_command(verb: Token, lex) -> bool:
+    """ "keep your knees bent/oprd and plant/conj<bent your poles", "beating/advcl well after each one,
+    and grate/conj<beating in the zest": a base-form verb right behind "and" with an object or a phrase
+    of its own and no subject or auxiliary, that the parser joined to a command's complement or to its
+    participle, is a command of its own."""
+    if verb.dep_ != "conj" or verb.tag_ != "VB" or verb.i < 1 or verb.doc[verb.i - 1].lower_ not in ("and", "then") \
+            or not lex.is_base_verb(verb.lower_) or verb.head.i > verb.i:
+        return False
+    head = verb.head
+    if not (head.pos_ == "ADJ" and head.dep_ == "oprd" or head.tag_ == "VBG" and head.dep_ in ("advcl", "xcomp")):
+        return False
+    kids = list(verb.children)
+    if any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark", "aux") for c in kids):
+        return False
+    # (behind an adjective, a word more often a noun needs an object with its article: "plant/VB your poles")
+    return any(c.dep_ == "dobj" and (c.pos_ == "PRON" or any(d.dep_ in ("det", "poss") for d in c.children)) for c in kids) \
+        or (head.tag_ == "VBG" or not lex.mostly_noun(verb.lower_)) and any(c.dep_ in ("dobj", "prt", "prep") for c in kids)
+
+
 def negated_behind_comma(verb: Token) -> bool:
     """ "do that 2 or 3 times, never stir/advcl it with a spoon", "..., and dont fold/conj it up": a
     base form behind a comma and a negation, with no subject or auxiliary of its own but the "do" of

@@ -112,6 +112,7 @@ class VerbFinder:
         # (and wherever the statement hangs: "read the label/advcl<say first, some of them say ..., and take out")
         queue += [(d, d.pos_ != "VERB") for d in start.sent if d.i != start.i and S.consequence_command(d, self.lex)]
         queue += [(d, False) for d in start.sent if d.i != start.i and S.negated_behind_comma(d)]
+        queue += [(d, False) for d in start.sent if d.i != start.i and S.stray_conjunct_command(d, self.lex)]
         # "Bake/VB/nsubj the cake for 40 minutes, until a toothpick ... comes/ROOT out clean": the
         # sentence's first word, a base verb with an object, is no subject but the command
         # (a subordinate clause runs on into the root: "until", "when"; not "Cut/nsubj both ends/VBZ/ROOT off")

@@ -126,3 +126,17 @@ def test_a_noun_phrase_parted_by_a_comma_from_a_base_form_tagged_past_is_no_subj
     """"first the quick rinse, put/VBD the plates ...": a heading of the step, then its commands."""
     found = [_core(i)[:2] for i in parse("first the quick rinse, put the plates in the sink and run the tap over them")]
     assert found == [("put", ("plate",)), ("run", ("tap",))]
+
+
+@pytest.mark.parametrize("text, command", [
+    ("Keep your elbows bent and plant your feet firmly on the floor.", ("plant", ("foot",), frozenset({("on", ("floor",))}))),
+    ("Whisk in the milk a little at a time, stirring well after each addition, and grate in the nutmeg.",
+     ("grate", ("nutmeg",), frozenset())),
+])
+def test_a_base_verb_the_parser_joined_to_a_complement_or_a_participle_is_a_command(parse, text, command):
+    """"bent/oprd and plant/conj<bent ...", "stirring/advcl ..., and grate/conj<stirring in ...": commands."""
+    assert _core(parse(text)[-1]) == command
+
+
+def test_nouns_listed_before_a_verb_give_no_command(parse):
+    assert parse("Tomato sauce and curry leave stains on plastic.") == ()
