@@ -66,7 +66,9 @@ _SPREADING = frozenset({"spread", "pour", "drizzle", "brush", "spoon", "smear", 
 W_NUMBER = 3.0      # "it" for a plural or a group, "them" for a singular
 W_AGE = 0.4         # each instruction further back
 W_LATER = 0.2       # a landmark is named after its instruction's object
-ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named_object": 0.8, "named": 0.7, "named_place": 0.5,
+# (what a verb outside the commands acts on is as salient as a command's object, above that verb's
+# subject: "if the dog ignores the ball for an hour, take it away" takes the ball)
+ROLE = {"object": 1.0, "introduced": 1.0, "subject": 0.9, "named_object": 1.0, "named": 0.7, "named_place": 0.5,
         "landmark": 0.0, "member": 0.0,
         # what the how-to's title acts on ("Plant a Tree": "water it deeply"), never older: it outranks a
         # thing named three commands back ("Undo the strap, step back and wait ... Hang it": the sleeping bag)

@@ -66,6 +66,10 @@ def test_a_leading_clause_is_nearer_than_the_previous_step(parser):
     assert _referent(parser, "If you want cheese, sprinkle it over the pasta.", before.antecedent) == [("cheese", True)]
 
 
+def test_what_a_leading_clause_s_verb_acts_on_outranks_its_subject(parser):
+    assert _referent(parser, "If the dog ignores the ball for an hour, take it away and try again.", at=0) == [("ball", True)]
+
+
 @pytest.mark.parametrize("text", [
     "Leftover pancakes keep well; wrap them in foil and chill them.",
     "Leftover dumplings freeze well. Spread them on a tray and freeze them.",
