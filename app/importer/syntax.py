@@ -549,6 +549,13 @@ def _comma_cue(verb: Token) -> int | None:
     return j if j >= 1 and verb.doc[j - 1].text in (",", ";") else None
 
 
+def _own_subject_or_auxiliary(verb: Token, do_ok: bool = True) -> bool:
+    """The verb has a subject, a subordinator or an auxiliary of its own (with ``do_ok``, the "do" of
+    a negation is none: "don't stir"), so it heads a clause of its own, no bare command."""
+    return any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark")
+               or c.dep_ == "aux" and not (do_ok and c.lower_ in ("do", "does")) for c in verb.children)
+
+
 def consequence_command(verb: Token, lex=None) -> bool:
     """ "Unpopped kernels can hurt your teeth, so remove them", "a drop of oil works even better,
     but keep it away from the fabric", "the angle should be 30 degrees, and don't press at all":
@@ -559,8 +566,7 @@ def consequence_command(verb: Token, lex=None) -> bool:
     misread = lex is not None and verb.pos_ == "ADJ" and lex.is_base_verb(verb.lower_) \
         and any(c.dep_ == "dobj" for c in verb.children)
     if verb.dep_ not in ("conj", "ccomp", "advcl") or verb.i < verb.head.i or not (verb.tag_ in ("VB", "VBP") or misread) \
-            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark") or c.dep_ == "aux" and c.lower_ not in ("do", "does")
-                   for c in verb.children):
+            or _own_subject_or_auxiliary(verb):
         return False
     j = _comma_cue(verb)
     cue = verb.doc[j].lower_ if j is not None else None
@@ -582,9 +588,9 @@ def stray_conjunct_command(verb: Token, lex) -> bool:
     head = verb.head
     if not (head.pos_ == "ADJ" and head.dep_ == "oprd" or head.tag_ == "VBG" and head.dep_ in ("advcl", "xcomp")):
         return False
-    kids = list(verb.children)
-    if any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark", "aux") for c in kids):
+    if _own_subject_or_auxiliary(verb, do_ok=False):
         return False
+    kids = list(verb.children)
     # (behind an adjective, a word more often a noun needs an object with its article: "plant/VB your poles")
     return any(c.dep_ == "dobj" and (c.pos_ == "PRON" or any(d.dep_ in ("det", "poss") for d in c.children)) for c in kids) \
         or (head.tag_ == "VBG" or not lex.mostly_noun(verb.lower_)) and any(c.dep_ in ("dobj", "prt", "prep") for c in kids)
@@ -595,8 +601,7 @@ def negated_behind_comma(verb: Token) -> bool:
     base form behind a comma and a negation, with no subject or auxiliary of its own but the "do" of
     the negation, is a command of its own (a prohibition), however the parser hung it."""
     if verb.dep_ not in ("conj", "advcl", "ccomp", "dep", "parataxis") or verb.i < verb.head.i or verb.tag_ != "VB" \
-            or any(c.dep_ in ("nsubj", "nsubjpass", "expl", "mark") or c.dep_ == "aux" and c.lower_ not in ("do", "does")
-                   for c in verb.children):
+            or _own_subject_or_auxiliary(verb):
         return False
     j = verb.i - 1
     while j > 0 and verb.doc[j].lower_ in _NEGATING | {"and", "but", "or"}:
