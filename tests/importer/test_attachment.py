@@ -503,12 +503,12 @@ def test_a_bare_measure_is_no_object(parse, text, expected):
     assert [_core(i) for i in parse(text)] == expected
 
 
-def test_in_the_middle_of_is_in_the_middle_as_the_golds_write_it(parse):
-    """GOLD_FORMAT lists "in_the_center_of" but not "in_the_middle_of", and most golds write "in" with
-    the middle as landmark (the whole it is the middle of stays on it: "middle1 (of table1)")."""
+def test_in_the_middle_of_is_one_preposition_like_in_the_center_of(parse):
+    """GOLD_FORMAT lists "in_the_center_of"; "in the middle of" the golds write as one preposition
+    too, with the whole as landmark (9 of 16 times over the 55 development sets, 7 of 10 from dev30 on;
+    the others write "in" with the middle)."""
     (ins,) = parse("Stand the candle in the middle of the cake.")
-    assert _core(ins) == ("stand", ("candle",), frozenset({("in", ("middle",))}))
-    assert [o.noun.lemma for p in ins.preps[0].objects[0].preps for o in p.objects] == ["cake"]
+    assert _core(ins) == ("stand", ("candle",), frozenset({("in_the_middle_of", ("cake",))}))
 
 
 def test_a_relation_hung_on_a_distance_is_the_actions(parse):

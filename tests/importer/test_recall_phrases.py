@@ -928,15 +928,16 @@ def test_on_each_or_both_sides_says_how_not_where(parse, text, preps):
 
 
 @pytest.mark.parametrize("text, preps", [
-    ("Run hot water through the filter for a minute.", set()),
     ("Pull the squeegee down the window in one stroke.", set()),
-    ("Cut small notches along the rim of the lid with scissors.", {("with", ("scissors",))}),
-    ("Push the thread through the eye of the needle and into the cloth.", {("into", ("cloth",))}),
     ("Run your hand down each leg of the table.", set()),      # "down" the parser made a particle
+    ("Run hot water through the filter for a minute.", {("through", ("filter",))}),
+    ("Cut small notches along the rim of the lid with scissors.", {("along", ("rim",)), ("with", ("scissors",))}),
+    ("Push the thread through the eye of the needle and into the cloth.", {("through", ("eye",)), ("into", ("cloth",))}),
 ])
-def test_the_path_a_thing_moves_along_is_no_post_condition(parse, text, preps):
-    """The golds never keep "through", "down" or "up" (0 of 5,614 instructions) and "along" once: the way
-    there, not where the thing ends up."""
+def test_the_way_down_or_up_is_no_post_condition_what_a_thing_passes_through_or_along_is(parse, text, preps):
+    """The golds never keep "down" or "up": the way there, not where the thing ends up.  What it
+    passes through or along is a landmark of its own, as the development sets from dev30 on annotate
+    it (59 times; the earlier sets never did)."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
 
