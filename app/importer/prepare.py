@@ -132,6 +132,13 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             # "press the warm/JJ/dobj felt/VBD back into shape", "grease a loaf/dobj pan/VBP with oil":
             # the word tagged as a verb is the thing, the object the parser found its modifier
             verb = t.head
+            if after in verb.ancestors:
+                # ("Add the kernels ..., then pick out the thyme stems/VBZ/ROOT": the commands hung on the
+                # noun as its subject; their first verb is the root)
+                top = next(a for a in [verb, *verb.ancestors] if a.head.i == after.i)
+                for c in [c for c in after.children if c.i < after.i and c.i != top.i]:
+                    c.head = top
+                top.head, top.dep_ = top, "ROOT"
             for c in [c for c in after.children if c.i > after.i]:
                 c.head = verb
             for c in [c for c in t.children if c.i < t.i]:
@@ -278,12 +285,15 @@ def _noun_taken_for_verb(lex: Lexicon, t, after) -> bool:
     """A thing (a noun at least as often as a verb) tagged as an inflected verb right behind an object
     with its article, which the parser took for the thing ("the warm/JJ felt/VBD", "a loaf pan/VBP");
     not a participle behind a noun ("any brine left/VBN in the bowl")."""
-    if after is None or t.dep_ != "dobj" or t.head.pos_ != "VERB" or t.head.i > t.i or after in t.head.ancestors:
+    if after is None or t.dep_ != "dobj" or t.head.pos_ != "VERB" or t.head.i > t.i \
+            or after in t.head.ancestors and after.dep_ != "ROOT":
         return False
     tagged = after.tag_ in ("VBP", "VBZ") or after.tag_ in ("VBD", "VBN") and t.tag_ == "JJ"
     word = after.lower_
+    # (the commands the parser hung on the noun as its subject are no subject of its own)
     return tagged and after.dep_ in ("dep", "acl", "ROOT", "conj", "ccomp") and any(c.dep_ == "det" for c in t.children) \
-        and not any(c.dep_ in ("nsubj", "dobj", "aux") for c in after.children) and lex.has_noun(word) \
+        and not any(c.dep_ in ("nsubj", "dobj", "aux") and c not in t.head.ancestors and c != t.head
+                    for c in after.children) and lex.has_noun(word) \
         and lex.tagged_count(word, "n") >= lex.tagged_count(word, "v") and lex.physical(lex.noun_lemma(word, word))
 
 

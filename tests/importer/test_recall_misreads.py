@@ -198,10 +198,11 @@ def test_a_command_behind_advice_to_the_reader_is_kept(parse):
 
 
 def test_commands_under_a_last_noun_read_as_the_verb_are_kept(parse):
-    """"... pick out the thyme stems/VBZ/ROOT": the commands were the root's clausal subject."""
+    """"... pick out the thyme stems/VBZ/ROOT": the commands were the root's subject; the first of
+    them is the root, the noun the last one's object."""
     found = [(i.verb.lemma, tuple(o.noun.lemma for o in i.objects)) for i in
-             parse("Add the kernels and simmer for 5 minutes more, then take the pot off the heat and pick out the thyme stems.")]
-    assert ("take", ("pot",)) in found and ("pick", ("stem",)) in found
+             parse("Pour in the stock and simmer for 10 minutes more, then take the pot off the heat and pick out the thyme stems.")]
+    assert found == [("pour", ("stock",)), ("simmer", ()), ("take", ("pot",)), ("pick", ("stem",))]
 
 
 def test_on_right_behind_the_verb_before_more_of_a_stuff_is_its_particle(parse):
