@@ -84,6 +84,7 @@ class _Instr:
     object_end: int = -2    # the last token of the direct objects
     complement: Word | None = None  # what the clause behind the object says of it (complements.py)
     particle: str | None = None     # a particle left apart: no phrasal verb of WordNet ("stir in")
+    posture: str | None = None      # "turn the stool upside down" (syntax.posture)
 
     def freeze(self) -> Instr:
         return Instr(
@@ -96,6 +97,7 @@ class _Instr:
             condition=self.condition,
             complement=self.complement,
             particle=self.particle,
+            posture=self.posture,
         )
 
 
@@ -258,7 +260,7 @@ class SemanticParser:
         if not particles:
             lemma = self._particle_on_object(lemma, dobjs, prep_toks)
         b = _Instr(verb=verb, lemma=lemma, offset=where(verb.idx), complement=C.complement(verb, lemma, small, self.lex),
-                   particle=loose if "_" not in lemma else None)
+                   particle=loose if "_" not in lemma else None, posture=S.posture(verb))
         measures += [c for c in verb.children if c.dep_ == "npadvmod" and S.dimension(c)]   # ("3 inches/npadvmod deep")
         b.quantities += [q for d in measures for q in Q.measure(d)]
         b.quantity_tokens |= {d.i for d in measures}    # (for the amount in the other unit, an aside)

@@ -99,13 +99,15 @@ class SenseCounts:
         row = self.phrasal.get(lemma) or {}
         return row.get("joined", 0) + row.get("joined_apart", 0)
 
-    def usual_action(self, lemma: str, synset: str | None, at_least: int = 3, share: float = 0.6) -> str | None:
-        """The action annotators gave the verb in this sense at least ``at_least`` times and in at
-        least ``share`` of its annotations ("take out" the trash: RemovingSomething), else None."""
+    def usual_action(self, lemma: str, synset: str | None, at_least: int = 3, share: float = 0.5) -> str | None:
+        """The action annotators gave the verb in this sense at least ``at_least`` times and in more
+        than ``share`` of its annotations ("take out" the trash: RemovingSomething), else None.
+        (More than half, not 0.6 as until session 24: "take out" was RemovingSomething 49 times of
+        82; the 55 development sets score +25 at the KB level with the majority, -12 with 0.7.)"""
         row = (self.action.get(lemma) or {}).get(synset or "") or {}
         total = sum(row.values())
         best = max(row, key=row.get, default=None)
-        return best if best is not None and row[best] >= at_least and row[best] >= share * total else None
+        return best if best is not None and row[best] >= at_least and row[best] > share * total else None
 
     def share(self, table: dict, lemma: str, synset: str) -> float:
         """The synset's share of the lemma's annotations (0 for a lemma never annotated)."""

@@ -55,6 +55,7 @@ _W_FRAME = 1.0  # a sense without a transitive sentence frame, used with a direc
 _W_INCORPORATE, _ADDING = 4.0, "AddingSth"   # "stir in the butter" (a particle "in", no place): adding
 _MIXING = ("Mixing", "Stirring")                # ... by a way of mixing ("whisk in", "beat in", "fold in")
 _W_EXAMPLE = 1.0    # the object is a word of the sense's WordNet examples
+_W_FLIP, _FLIPPING = 2.0, "FlippingAnObject"     # "turn the stool upside down": the sense that turns it over
 _W_PREF = 1.5   # a misfit of the ontology's selectional preferences (the action's usual objects, goals)
 _W_SEL = 1.0    # a noun sense that fits what the chosen verb sense usually acts on
 _W_MASS = 2.0   # a substance sense of a noun written in the plural
@@ -254,6 +255,9 @@ class SenseDisambiguator:
                 score += _W_INCORPORATE     # "stir in the butter": adding it by stirring
             if objects and self._exemplified(name, objects[0].noun.lemma):
                 score += _W_EXAMPLE         # WordNet's own example: "make the bed" is make.v.27
+            if ins.posture is not None and concept is not None and self.onto.has_class(_FLIPPING) \
+                    and self.onto.is_a(concept, _FLIPPING):
+                score += _W_FLIP            # "turn the jeans inside out": over, not round
             scored.append((score, -rank, name))
         scored.sort(reverse=True)
         ranked = tuple(n for _, _, n in scored)

@@ -79,10 +79,14 @@ class Importer:
         if refined is None or refined != ins.action or mapped and ins.action not in mapped:
             return refined
         usual = self.senses.counts.usual_action(ins.verb.lemma, ins.verb.synset)
-        # (nor where the objects chose between the sense's own concepts: melting wax is no melting of
-        # food; nor for a narrower action, which is the objects' and goals' to call for -- unless the
-        # sense has no concept of its own and the broader one is a hypernym's)
-        if usual is None or usual in mapped or not self.ontology.has_class(usual) or mapped and self.ontology.is_a(usual, refined):
+        # (nor where the objects chose between the sense's own concepts -- "melt the wax" is no melting
+        # of food, though MeltingFood is the sense's second concept -- but where the verb only took the
+        # sense's first one: "stir the sugar into the water" adds it, as annotators have it; nor for a
+        # narrower action, which is the objects' and goals' to call for -- unless the sense has no
+        # concept of its own and the broader one is a hypernym's)
+        if usual is None or not self.ontology.has_class(usual) or usual in mapped and (
+                refined != mapped[0] or self.ontology.refinable_to(refined, usual)) \
+                or mapped and self.ontology.is_a(usual, refined):
             return refined
         # (nor a putting where nothing says where: "tip the bottle slightly" tilts it, "tip the rice
         # into the pot" puts it there)

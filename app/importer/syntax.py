@@ -789,6 +789,27 @@ def _parallel(a: Token, b: Token) -> bool:
     return word(a) == word(b) or (word(a) in SPATIAL_PREPS and word(b) in SPATIAL_PREPS)
 
 
+# the side a thing is turned to, as written behind the verb's object ("turn the stool upside down",
+# "turn the jeans inside out", "turn the bag right side out", "turn the bike the right way up")
+_POSTURE_WORDS = {("upside", "down"): "upside_down", ("inside", "out"): "inside_out",
+                  ("right", "side", "up"): "right_side_up", ("right", "side", "out"): "right_side_out",
+                  ("wrong", "side", "out"): "wrong_side_out", ("right", "way", "up"): "right_way_up",
+                  ("right", "way", "out"): "right_way_out", ("right", "way", "round"): "right_way_round"}
+
+
+def posture(verb: Token) -> str | None:
+    """The side the verb's command turns its thing to, written behind the verb in its own clause
+    (not in a later command joined to it: "wash the jar and stand it upside down")."""
+    clauses = {c.i for c in verb.subtree if c.i != verb.i and c.pos_ in ("VERB", "AUX")
+               and c.dep_ in ("conj", "advcl", "ccomp", "xcomp", "relcl", "acl", "parataxis")}
+    words = [t.lower_ for t in outside([t for t in verb.subtree if t.i > verb.i], clauses)]
+    for n in (3, 2):
+        for i in range(len(words) - n + 1):
+            if tuple(words[i:i + n]) in _POSTURE_WORDS:
+                return _POSTURE_WORDS[tuple(words[i:i + n])]
+    return None
+
+
 def outside(tokens: list[Token], stop: set[int]) -> list[Token]:
     """The tokens that are not in (nor under) a token of ``stop``."""
     return [t for t in tokens if t.i not in stop and not any(a.i in stop for a in t.ancestors)]

@@ -105,6 +105,7 @@ class Instr:
     # lets a verb or a state name the action (complements.py)
     complement: Word | None = None
     particle: str | None = None     # a particle WordNet has no phrasal verb with ("stir in the butter")
+    posture: str | None = None      # the side the thing is turned to: "upside_down", "inside_out", "right_side_up"
 
 
 # --- formal instructions ---------------------------------------------------------------

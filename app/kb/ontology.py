@@ -386,6 +386,14 @@ class Ontology:
             return rule.target
         return action_concept
 
+    def refinable_to(self, action_concept: str, target: str) -> bool:
+        """Some refinement rule leads from this action to ``target``: where the instruction's
+        objects and goals met none of its conditions, they chose the broader action ("melt the wax"
+        is Melting, only melting food is MeltingFood)."""
+        return any(rule.target == target and (action_concept in rule.sources if rule.exact else
+                                              any(self.is_a(action_concept, s) for s in rule.sources))
+                   for rule in self._refinements)
+
     # --- relations and prepositions -------------------------------------------------------------
     def has_relation(self, name: str) -> bool:
         return name in self._relations

@@ -409,6 +409,8 @@ def _annotated(lemma, synset, action, times):
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 2), "TakingSomething"),    # too few to go by
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 3)
      + _annotated("take_out", "take_out.v.06", "TakingSomething", 3), "TakingSomething"),    # no usual action
+    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 4)
+     + _annotated("take_out", "take_out.v.06", "TakingSomething", 3), "RemovingSomething"),  # more than half
 ])
 def test_the_action_annotators_usually_gave_the_verb_in_its_sense_is_its_action(records, expected):
     importer = get_importer()
@@ -432,3 +434,44 @@ def test_an_action_the_goal_calls_for_outweighs_the_usual_action():
     finally:
         importer.senses.use_counts(saved)
     assert ins.action == "PuttingIntoARefrigerator"
+
+
+@pytest.mark.parametrize("records, text, expected", [
+    # the verb took its sense's first concept (Mixing): what annotators gave that sense is better knowledge
+    (_annotated("stir", "stir.v.08", "AddingSth", 3), "Stir the sugar into the water.", "AddingSth"),
+    # the objects chose the broader concept: wax is no food, however often melting was melting food
+    (_annotated("melt", "melt.v.01", "MeltingFood", 3), "Melt the wax.", "Melting"),
+    (_annotated("melt", "melt.v.01", "MeltingFood", 3), "Melt the butter.", "MeltingFood"),
+])
+def test_the_usual_action_among_the_sense_s_own_concepts_unless_the_objects_chose(records, text, expected):
+    importer = get_importer()
+    saved = importer.senses.counts
+    try:
+        importer.senses.use_counts(train(records))
+        (ins,), _ = importer.instructions(text)
+    finally:
+        importer.senses.use_counts(saved)
+    assert ins.action == expected
+
+
+@pytest.mark.parametrize("text, lemma, thing, synset", [
+    # WordNet's "slip off" (take off with ease) had no action: the command was dropped
+    ("When the tomatoes are cool, slip off the skins.", "slip_off", "skin", "slip_off.v.01"),
+    # "pull off" (remove by pulling), the sense the golds give, had none: plucking, a pulling, took its place
+    ("Pull off the old tape slowly.", "pull_off", "tape", "draw_off.v.01"),
+])
+def test_slipping_or_pulling_a_thing_off_removes_it(text, lemma, thing, synset):
+    (ins,), _ = get_importer().instructions(text)
+    assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects], ins.verb.synset, ins.action) == (
+        lemma, [thing], synset, "RemovingSomething")
+
+
+@pytest.mark.parametrize("text, synset, action", [
+    ("Turn the stool upside down to reach the rungs.", "turn.v.10", "FlippingAnObject"),
+    ("Turn the pillowcase inside out before you wash it.", "turn.v.10", "FlippingAnObject"),
+    ("Turn the crate the right way up.", "turn.v.10", "FlippingAnObject"),
+    ("Turn the knob slowly.", "turn.v.04", "TurningAnObject"),
+])
+def test_turning_a_thing_upside_down_or_inside_out_flips_it(text, synset, action):
+    ins = get_importer().instructions(text)[0][0]
+    assert (ins.verb.lemma, ins.verb.synset, ins.action) == ("turn", synset, action)
