@@ -99,12 +99,22 @@ class SenseCounts:
         row = self.phrasal.get(lemma) or {}
         return row.get("joined", 0) + row.get("joined_apart", 0)
 
-    def usual_action(self, lemma: str, synset: str | None, at_least: int = 3, share: float = 0.5) -> str | None:
+    def usual_action(self, lemma: str, synset: str | None, at_least: int = 2, share: float = 0.5) -> str | None:
         """The action annotators gave the verb in this sense at least ``at_least`` times and in more
-        than ``share`` of its annotations ("take out" the trash: RemovingSomething), else None.
-        (More than half, not 0.6 as until session 24: "take out" was RemovingSomething 49 times of
-        82; the 55 development sets score +25 at the KB level with the majority, -12 with 0.7.)"""
-        row = (self.action.get(lemma) or {}).get(synset or "") or {}
+        than ``share`` of its annotations ("take out" the trash: RemovingSomething), else None; for
+        a sense they never gave the verb, the action they gave it in all its senses ("clip" attaches,
+        whether or not the disambiguator took the sense annotators use).  (Until session 24: three
+        times and 0.6, senses apart.  "take out" was RemovingSomething 49 times of 82; over the 55
+        development sets the majority scores +25 at the KB level, 0.7 -12; twice and the verb's
+        other senses +36 more under leave-one-set-out.)"""
+        by_sense = self.action.get(lemma) or {}
+        row = by_sense.get(synset or "") or {}
+        if not row and by_sense:
+            # (a sense annotators never gave the verb: what they gave it in any sense)
+            row = {}
+            for r in by_sense.values():
+                for a, n in r.items():
+                    row[a] = row.get(a, 0) + n
         total = sum(row.values())
         best = max(row, key=row.get, default=None)
         return best if best is not None and row[best] >= at_least and row[best] > share * total else None

@@ -406,7 +406,8 @@ def _annotated(lemma, synset, action, times):
 
 @pytest.mark.parametrize("records, expected", [
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 3), "RemovingSomething"),
-    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 2), "TakingSomething"),    # too few to go by
+    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 2), "RemovingSomething"),
+    (_annotated("take_out", "take_out.v.06", "RemovingSomething", 1), "TakingSomething"),    # too few to go by
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 3)
      + _annotated("take_out", "take_out.v.06", "TakingSomething", 3), "TakingSomething"),    # no usual action
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 4)
@@ -475,3 +476,16 @@ def test_slipping_or_pulling_a_thing_off_removes_it(text, lemma, thing, synset):
 def test_turning_a_thing_upside_down_or_inside_out_flips_it(text, synset, action):
     ins = get_importer().instructions(text)[0][0]
     assert (ins.verb.lemma, ins.verb.synset, ins.action) == ("turn", synset, action)
+
+
+def test_a_sense_annotators_never_gave_the_verb_takes_the_action_they_gave_it_in_others():
+    """"clip the sinker on": the disambiguator's sense (snipping) never occurs among the verb's
+    annotations, which attach in every sense they use."""
+    importer = get_importer()
+    saved = importer.senses.counts
+    try:
+        importer.senses.use_counts(train(_annotated("clip", "clip.v.03", "AttachingSomething", 3)))
+        (ins,), _ = importer.instructions("Clip the sinker onto the line.")
+    finally:
+        importer.senses.use_counts(saved)
+    assert ins.verb.synset != "clip.v.03" and ins.action == "AttachingSomething"
