@@ -404,6 +404,18 @@ def _annotated(lemma, synset, action, times):
                                "objects": [], "preps": []}]}] * times
 
 
+def _trained_on(records, text):
+    """The one instruction of ``text`` read with sense counts learned from ``records`` alone."""
+    importer = get_importer()
+    saved = importer.senses.counts
+    try:
+        importer.senses.use_counts(train(records))
+        (ins,), _ = importer.instructions(text)
+    finally:
+        importer.senses.use_counts(saved)
+    return ins
+
+
 @pytest.mark.parametrize("records, expected", [
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 3), "RemovingSomething"),
     (_annotated("take_out", "take_out.v.06", "RemovingSomething", 2), "RemovingSomething"),
@@ -414,26 +426,14 @@ def _annotated(lemma, synset, action, times):
      + _annotated("take_out", "take_out.v.06", "TakingSomething", 3), "RemovingSomething"),  # more than half
 ])
 def test_the_action_annotators_usually_gave_the_verb_in_its_sense_is_its_action(records, expected):
-    importer = get_importer()
-    saved = importer.senses.counts
-    try:
-        importer.senses.use_counts(train(records))
-        (ins,), _ = importer.instructions("Take out the rubbish.")
-    finally:
-        importer.senses.use_counts(saved)
+    ins = _trained_on(records, "Take out the rubbish.")
     assert (ins.verb.synset, ins.action) == ("take_out.v.06", expected)
 
 
 def test_an_action_the_goal_calls_for_outweighs_the_usual_action():
     """Putting milk in the fridge is putting it into a refrigerator, however often "put" was
     annotated as plain putting."""
-    importer = get_importer()
-    saved = importer.senses.counts
-    try:
-        importer.senses.use_counts(train(_annotated("put", "put.v.01", "PuttingSomethingSomewhere", 5)))
-        (ins,), _ = importer.instructions("Put the milk in the fridge.")
-    finally:
-        importer.senses.use_counts(saved)
+    ins = _trained_on(_annotated("put", "put.v.01", "PuttingSomethingSomewhere", 5), "Put the milk in the fridge.")
     assert ins.action == "PuttingIntoARefrigerator"
 
 
@@ -445,14 +445,7 @@ def test_an_action_the_goal_calls_for_outweighs_the_usual_action():
     (_annotated("melt", "melt.v.01", "MeltingFood", 3), "Melt the butter.", "MeltingFood"),
 ])
 def test_the_usual_action_among_the_sense_s_own_concepts_unless_the_objects_chose(records, text, expected):
-    importer = get_importer()
-    saved = importer.senses.counts
-    try:
-        importer.senses.use_counts(train(records))
-        (ins,), _ = importer.instructions(text)
-    finally:
-        importer.senses.use_counts(saved)
-    assert ins.action == expected
+    assert _trained_on(records, text).action == expected
 
 
 @pytest.mark.parametrize("text, lemma, thing, synset", [
@@ -481,11 +474,5 @@ def test_turning_a_thing_upside_down_or_inside_out_flips_it(text, synset, action
 def test_a_sense_annotators_never_gave_the_verb_takes_the_action_they_gave_it_in_others():
     """"clip the sinker on": the disambiguator's sense (snipping) never occurs among the verb's
     annotations, which attach in every sense they use."""
-    importer = get_importer()
-    saved = importer.senses.counts
-    try:
-        importer.senses.use_counts(train(_annotated("clip", "clip.v.03", "AttachingSomething", 3)))
-        (ins,), _ = importer.instructions("Clip the sinker onto the line.")
-    finally:
-        importer.senses.use_counts(saved)
+    ins = _trained_on(_annotated("clip", "clip.v.03", "AttachingSomething", 3), "Clip the sinker onto the line.")
     assert ins.verb.synset != "clip.v.03" and ins.action == "AttachingSomething"
