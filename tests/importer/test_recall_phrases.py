@@ -937,7 +937,7 @@ def test_on_each_or_both_sides_says_how_not_where(parse, text, preps):
 def test_the_way_down_or_up_is_no_post_condition_what_a_thing_passes_through_or_along_is(parse, text, preps):
     """The golds never keep "down" or "up": the way there, not where the thing ends up.  What it
     passes through or along is a landmark of its own, as the development sets from dev30 on annotate
-    it (59 times; the earlier sets never did)."""
+    it (59 times; the earlier sets once)."""
     (ins,) = parse(text)
     assert _core(ins)[2] == frozenset(preps)
 
