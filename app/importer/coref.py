@@ -44,6 +44,9 @@ ANIMATE_PRONOUNS = frozenset({"her", "him"})    # the pet or the person a how-to
 _ANIMATE = ("animal.n.01", "person.n.01")
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those"})     # "lift that out as well": a thing in view
 SUBSETS = frozenset({"any", "some", "all"})      # "throw away any that are torn": of the things in view
+# "wind the rest around the other finger", "trim off any extra": what is left of a thing in view
+# (one or several: its number is not judged; "the excess" wiped off is the excess itself)
+REMAINDERS = frozenset({"rest", "extra", "remainder"})
 # the words ``ObjectBuilder.is_pronoun`` reads as pronouns that name several things ("one": "each one")
 PLURAL_PRONOUNS = frozenset({"them", "these", "those", "one", "ones", "both", "each"}) | SUBSETS
 _TABLE = Path(__file__).with_name("data") / "coref.tsv"
@@ -163,7 +166,8 @@ class Resolver:
         if not candidates:
             return ()
         # ("a dry one", "the left one": one of the kind; "each one": all of them)
-        plural = pronoun.lower_ in PLURAL_PRONOUNS and not substitute_one(pronoun)
+        plural = None if pronoun.lower_ in REMAINDERS else \
+            pronoun.lower_ in PLURAL_PRONOUNS and not substitute_one(pronoun)
         slot = pronoun.head.lower_ if pronoun.dep_ == "pobj" else "object"
         senses = frozenset(s.name() for s in self.lex.wn.synsets(b.lemma, "v")[:2])
         phrases = [c for c in b.verb.children if c.dep_ in ("prep", "prt")]
@@ -188,7 +192,7 @@ class Resolver:
             f = {"role_" + c.role: 1.0, "age": 0.0 if c.role in _UNAGED else float(c.age),
                  "later": float(c.role == "landmark"),
                  "side": float(any(o.noun.lemma in _SIDES for o in c.objs)),
-                 "number": float(c.plural is not None and c.plural != plural)}
+                 "number": float(None not in (c.plural, plural) and c.plural != plural)}
             want = avoid = 0.0
             for r in ruled:
                 if "content" in r.wants:

@@ -10,7 +10,7 @@ from spacy.tokens import Token
 
 from app.importer import quantity as Q
 from app.importer import syntax as S
-from app.importer.coref import ANIMATE_PRONOUNS, DEMONSTRATIVES, PRONOUNS, SUBSETS, Resolver, substitute_one
+from app.importer.coref import ANIMATE_PRONOUNS, DEMONSTRATIVES, PRONOUNS, REMAINDERS, SUBSETS, Resolver, substitute_one
 from app.importer.lexicon import Lexicon
 from app.importer.types import Obj, Prep, Word
 
@@ -44,6 +44,10 @@ class ObjectBuilder:
             return any(c.dep_ == "det" and c.lower_ in ("each", "every") for c in tok.children) or (
                 substitute_one(tok) and any(c.dep_ == "amod" for c in tok.children)) or (
                 tok.dep_ == "dobj" and tok.head.pos_ == "VERB" and not list(tok.children))
+        if tok.lower_ in REMAINDERS:
+            # "fold the rest", "shake off the extra" (not "the rest of the sauce", a noun phrase)
+            return tok.dep_ == "dobj" and tok.pos_ in ("NOUN", "ADJ") and not any(
+                c.dep_ in ("prep", "compound", "amod", "relcl", "acl") for c in tok.children)
         if tok.lower_ == "ones":
             return True     # "halve any very large ones": of the things in view
         if tok.tag_ != "DT":

@@ -582,3 +582,18 @@ def test_the_trace_records_every_candidate_with_the_terms_that_scored_it(parser)
 ])
 def test_what_a_verb_not_yet_built_acts_on_outranks_its_tool_and_place(parse, text, expected):
     assert [i.objects[0].noun.lemma for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    # "the rest", "any extra" acted on: what is left of a thing in view, of either number
+    ("Wrap half of the ribbon around the box and tie the rest in a bow.", [("ribbon", True)]),
+    ("Lay the dough over the dish and cut off any extra with a knife.", [("dough", True)]),
+    ("Shape four of the meatballs and fry the rest in batches.", [("meatball", True)]),
+])
+def test_the_rest_of_a_thing_in_view_is_that_thing(parser, text, expected):
+    assert _referent(parser, text) == expected
+
+
+def test_the_rest_of_a_named_thing_and_the_excess_stay_what_they_say(parser):
+    ins = parser.parse_step("Pour the rest of the syrup over the cake and wipe off the excess.").instructions
+    assert [(o.noun.lemma, o.coref) for i in ins for o in i.objects] == [("syrup", False), ("excess", False)]
