@@ -103,7 +103,8 @@ _REMOVING = "RemovingSomething"
 _PUTTING = "PuttingSomethingSomewhere"
 _ADDING = "AddingSth"
 _TIPPING_IN = ("TiltingAnObject", "ThrowingAnObject")
-_MOVING_SOMETHING = ("PuttingSomethingSomewhere", "PullingAnObject", "Moving")
+_MOVING_SOMETHING = ("PuttingSomethingSomewhere", "PullingAnObject", "Moving", "LiftingAnObject", "PouringSomethingInto",
+                     "PouringSomethingOnto")
 LEFT_ALONE = "LeavingAsIs"
 
 
@@ -122,7 +123,7 @@ def refined_action(ontology, ins: Instr, noun_concept: Callable[[str], str | Non
     if ins.particle in ("out", "off") and ontology.has_class(_REMOVING) and not any(
             getattr(ontology.preposition(p.word), "kind", "goal") in ("goal", "destination") for p in ins.preps) \
             and concept in _MOVING_SOMETHING:       # (not "hang the rag out", a way of putting)
-        concept = _REMOVING     # "slide the plant out", "pull the plug out": moved out of where it was
+        concept = _REMOVING     # "slide the plant out", "pour off the fat": moved out of where it was
     if ins.particle == "in" and concept in _TIPPING_IN and ontology.has_class(_ADDING) and not any(
             p.word in ("in", "into", "to") for p in ins.preps):
         concept = _ADDING       # "tip in the rice", "throw in the noodles": added to what is there

@@ -82,11 +82,12 @@ class Importer:
         # (nor where the objects chose between the sense's own concepts -- "melt the wax" is no melting
         # of food, though MeltingFood is the sense's second concept -- but where the verb only took the
         # sense's first one: "stir the sugar into the water" adds it, as annotators have it; nor for a
-        # narrower action, which is the objects' and goals' to call for -- unless the sense has no
-        # concept of its own and the broader one is a hypernym's)
+        # narrower action, which is the objects' and goals' to call for -- unless it is one of the
+        # sense's own ("watch the pan" observes it), or the sense has no concept of its own and the
+        # broader one is a hypernym's)
         if usual is None or not self.ontology.has_class(usual) or usual in mapped and (
                 refined != mapped[0] or self.ontology.refinable_to(refined, usual)) \
-                or mapped and self.ontology.is_a(usual, refined):
+                or mapped and usual not in mapped and self.ontology.is_a(usual, refined):
             return refined
         # (nor a putting where nothing says where: "tip the bottle slightly" tilts it, "tip the rice
         # into the pot" puts it there)

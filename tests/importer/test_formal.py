@@ -131,10 +131,25 @@ def test_objects_and_complements_refine_the_action(importer, text, concept):
     ("Gently slide the plant out.", "RemovingSomething"),
     ("Slide the tray into the oven.", "PuttingSomethingSomewhere"),
     ("Hang the rag out to dry.", "Hanging-Putting"),
+    # ... as does one lifted or poured out or off
+    ("Lift the rack out carefully.", "RemovingSomething"),
+    ("Lift the crate onto the shelf.", "LiftingAnObject"),
+    ("Pour the cooking water off.", "RemovingSomething"),
+    ("Pour the soup into the bowls.", "PouringSomethingInto"),
     ("Drape the towel over the line.", "PuttingSomethingSomewhere"),    # drape.v.02: place casually
     # keep.v.01 is holding where the verb says hold
     ("Hold the jar under warm water.", "HoldingAnObject"),
     ("Keep the lid closed.", "MaintainingCondition"),
+    # kept in a fridge, a jar, a drawer: stored there; kept in a room or warm in an oven: not
+    ("Keep the pesto in a jar for up to a week.", "Storing"),
+    ("Keep the batteries in a drawer.", "Storing"),
+    ("Keep the puppy in the kitchen.", "MaintainingCondition"),
+    ("Keep the pancakes warm in the oven.", "MaintainingCondition"),
+    # a hand run over a thing touches it; a knife or a cord run along a way is put there
+    ("Run your fingers over the fabric.", "TouchingSomething"),
+    ("Run a palette knife around the rim of the tin.", "PuttingSomethingSomewhere"),
+    ("Run the cord behind the desk.", "PuttingSomethingSomewhere"),
+    ("Run the vacuum cleaner over the carpet.", "Vacuuming"),
 ])
 def test_the_action_concept_of_household_commands(importer, text, concept):
     (action,) = _one(importer, text).actions

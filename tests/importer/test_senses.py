@@ -443,21 +443,26 @@ def test_an_action_the_goal_calls_for_outweighs_the_usual_action():
     # the objects chose the broader concept: wax is no food, however often melting was melting food
     (_annotated("melt", "melt.v.01", "MeltingFood", 3), "Melt the wax.", "Melting"),
     (_annotated("melt", "melt.v.01", "MeltingFood", 3), "Melt the butter.", "MeltingFood"),
+    # the sense's second concept, narrower than its first, is what annotators gave it: watching is observing
+    (_annotated("watch", "watch.v.01", "Observing", 3), "Watch the kettle closely.", "Observing"),
+    (_annotated("watch", "watch.v.01", "VisualPerception", 3), "Watch the kettle closely.", "VisualPerception"),
 ])
 def test_the_usual_action_among_the_sense_s_own_concepts_unless_the_objects_chose(records, text, expected):
     assert _trained_on(records, text).action == expected
 
 
-@pytest.mark.parametrize("text, lemma, thing, synset", [
-    # WordNet's "slip off" (take off with ease) had no action: the command was dropped
-    ("When the tomatoes are cool, slip off the skins.", "slip_off", "skin", "slip_off.v.01"),
+@pytest.mark.parametrize("text, lemma, thing, synset, action", [
+    # WordNet's "slip off" (take off with ease) had no action: the command was dropped (a skin
+    # slipped off is peeled, the sense's narrower concept, as annotators have it)
+    ("When the tomatoes are cool, slip off the skins.", "slip_off", "skin", "slip_off.v.01", "Peeling"),
     # "pull off" (remove by pulling), the sense the golds give, had none: plucking, a pulling, took its place
-    ("Pull off the old tape slowly.", "pull_off", "tape", "draw_off.v.01"),
+    ("Pull off the old tape slowly.", "pull_off", "tape", "draw_off.v.01", "RemovingSomething"),
 ])
-def test_slipping_or_pulling_a_thing_off_removes_it(text, lemma, thing, synset):
+def test_slipping_or_pulling_a_thing_off_removes_it(text, lemma, thing, synset, action):
     (ins,), _ = get_importer().instructions(text)
     assert (ins.verb.lemma, [o.noun.lemma for o in ins.objects], ins.verb.synset, ins.action) == (
-        lemma, [thing], synset, "RemovingSomething")
+        lemma, [thing], synset, action)
+    assert get_importer().ontology.is_a(action, "RemovingSomething")
 
 
 @pytest.mark.parametrize("text, synset, action", [

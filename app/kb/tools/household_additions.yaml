@@ -698,6 +698,10 @@ refinements:
   - {from: [PushingAnObject, Pressing], to: PressingAButton, object_is_a: [Button-ControlDevice]}
   # running a vacuum cleaner over the floor is vacuuming
   - {from: [PassingSomethingOver], exact: true, to: Vacuuming, object_is_a: [VacuumCleaner]}
+  # a hand run over the dog's coat touches it; a knife run around the cake tin, a string run round
+  # the frame is put along a way (as annotators have "run" in this sense, never a mere passing over)
+  - {from: [PassingSomethingOver], exact: true, to: TouchingSomething, object_is_a: [AnimalBodyPart]}
+  - {from: [PassingSomethingOver], exact: true, to: PuttingSomethingSomewhere, object_is_a: [HandTool, String-Cord, PowerCord]}
   # cutting or slicing something off or from something is cutting off a piece ("cut the florets off the stalk")
   - {from: [CuttingSomething, CuttingInPieces], exact: true, to: CuttingOffAPiece, prepositions: ["off", "off_of", "from"]}
   - {from: [CuttingSomething], to: CuttingInPieces, goal_is_a: [Portion, Bread-Slice]}
@@ -732,6 +736,10 @@ refinements:
   - {from: [ThrowingAnObject], to: ThrowingSomethingAway, goal_is_a: [TrashContainer, WasteBasket, Garbage]}
   - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel]}
   - {from: [Cleaning, Scrubbing, Washing, ApplyingStuffToSurface, RemovingSomething], exact: true, to: TeethCleaning, object_is_a: [Tooth]}
+  # ("keep the jam in the fridge", "keep the bulbs in a paper bag": stored there (an oven is a box: not
+  # "keep the cutlets warm in the oven"; nor "keep the cat in another room")
+  - {from: [MaintainingCondition], exact: true, to: Storing, goal_prepositions: [in, inside],
+     goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer, Jar, Drawer, Cupboard, Bag, Bowl-Generic]}
 
 # preferences: what the objects / goal landmarks of an action usually are -- soft evidence for the
 # word-sense disambiguator ("bring the cup to the table" is carrying, "bring the water to a boil"
@@ -748,6 +756,9 @@ preferences:
   ClosingSomething: {}
   TransportationEvent: {object: [HouseholdObject, HouseholdAgent],
                         goal: [HouseholdObject, HouseholdRegion, HouseholdAgent, HeatLevel, Heat]}
+  # ("apply a second coat": a layer of stuff is what is applied)
+  ApplyingStuffToSurface: {object: [HouseholdObject, HouseholdAgent, LayerOfSubstance],
+                           goal: [HouseholdObject, HouseholdRegion, HouseholdAgent, HeatLevel, Heat]}
   Translation-LocationChange: {goal: [HouseholdRegion, HouseholdObject, HouseholdAgent]}
   DrinkingEvent: {object: [Drink, LiquidTangibleThing, FluidTangibleThing]}
   EatingEvent: {object: [FoodOrDrinkOrIngredient, Meal]}
