@@ -17,6 +17,7 @@ from app.importer.types import Obj, Prep, Word
 
 
 _THOUGHTS = frozenset({"noun.cognition", "noun.communication", "noun.feeling", "noun.motive"})
+_STUFFS = frozenset({"noun.food", "noun.substance"})    # "a layer of frosting", "a spoonful of filling"
 _WORDLIKE = re.compile(r"[A-Za-z][A-Za-z' -]*")
 
 
@@ -76,7 +77,12 @@ class ObjectBuilder:
         if tok.pos_ != "VERB" or not self.lex.has_noun(tok.lower_):
             return False
         if tok.tag_ == "VBG":   # "of fresh bedding/VBG": with an article or adjective it is the noun
-            return tok.dep_ in ("pobj", "dobj") and any(c.dep_ in ("det", "amod", "poss") for c in tok.children)
+            if tok.dep_ in ("pobj", "dobj") and any(c.dep_ in ("det", "amod", "poss") for c in tok.children):
+                return True
+            # "a thin layer of frosting/VBG": a stuff a portion is of, no activity ("the end of cooking")
+            return tok.dep_ in ("pobj", "pcomp") and tok.head.lower_ == "of" and tok.head.head.pos_ == "NOUN" \
+                and not any(c.dep_ in ("dobj", "nsubj", "advmod") for c in tok.children) \
+                and any(s.lexname() in _STUFFS for s in self.lex.wn.synsets(tok.lower_, "n")[:2])
         return tok.dep_ == "pobj" or tok.dep_ == "dobj" and not self.lex.has_verb(tok.lower_) \
             or S.plural_taken_for_verb(tok, self.lex) or tok.dep_ == "conj" and S.plural_conjunct(tok.head, tok) \
             or tok.dep_ in ("acl", "dobj", "advcl", "xcomp") and tok.i > 0 and tok.doc[tok.i - 1].lower_ in S.POSITIONS   # "the bottom flap/VBN"

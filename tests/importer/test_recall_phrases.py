@@ -529,6 +529,17 @@ def test_a_noun_in_ing_with_an_adjective_is_the_noun(parse):
 
 
 @pytest.mark.parametrize("text, expected", [
+    # "a spoonful of filling/VBG", "a thin layer of icing/VBG": a food or a stuff a portion is of
+    ("Drop a spoonful of filling onto each square.", ("drop", ("filling",), frozenset({("onto", ("square",))}))),
+    ("Cover the cupcakes with a thin layer of icing.", ("cover", ("cupcake",), frozenset({("with", ("icing",))}))),
+    # (an activity is no thing: "at the end of baking")
+    ("Sprinkle the seeds over the bread at the end of baking.", ("sprinkle", ("seed",), frozenset({("over", ("bread",))}))),
+])
+def test_a_stuff_in_ing_a_portion_is_of_is_the_noun(parse, text, expected):
+    assert _core(parse(text)[0]) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
     # a manner phrase ("in pairs") is no goal: the goal in the object's clause is the verb's
     ("Put the boots that are worn every day on the mat, in pairs.", ("put", ("boot",), frozenset({("on", ("mat",))}))),
     # a clause that has its place already ("belong elsewhere") leaves the goal to the verb
