@@ -176,6 +176,13 @@ def test_heating_or_melting_is_food_preparation_only_for_food(importer, text, ac
     "Squeeze two drops of resin onto the chip.",
     "Sand each slat of the bench and read the manual.",
     "Lift the meat off the carcass.",
+    # a frame, a map, a height, turf, the animals a household keeps, a step of the how-to
+    "Screw the legs to the frame.",
+    "Fold the map and put it in the glove compartment.",
+    "Set the chair to the right height.",
+    "Water the turf every morning.",
+    "Feed the goat and the hens in the morning.",
+    "If the stain stays, repeat steps 2 to 4.",
 ])
 def test_things_of_crafts_and_outdoors_are_imported_into_the_knowledge_base(text):
     """A template, cut-out shapes, a tent, resin: every object and landmark maps to a concept, so the
