@@ -60,6 +60,7 @@ _STUFF = ("FluidTangibleThing", "Granular")
 _PARTS_AND_PIECES = ("PhysicalPartOfObject", "Portion", "PieceOfFood", "ShapedPiece", "Strip-Piece", "PortalCovering")
 _REMOVING = frozenset({"off", "off_of", "from"})
 _REMOVED_STUFF = ("Dirtiness", "LayerOfSubstance", "Ice")   # stuff scraped or knocked off is gone
+_COVERS = ("ContainerLid", "WrappingMaterial", "BottleCap")   # put on or taken off a thing (a lid, foil, a cap)
 _CLEARING = frozenset({"trim", "skim", "scrape", "blot", "wipe", "brush", "knock", "peel", "shake", "dust", "sweep"})
 FILLING = frozenset({"fill", "refill", "fill_up"})      # what takes the shape of its container
 _POURING = frozenset({"pour", "ladle", "spoon", "scoop", "scrape", "tip", "drizzle"})
@@ -308,6 +309,10 @@ class Resolver:
             removed = bool(x.objects) and (any(w in _REMOVING for w, objs in x.preps if objs) and (all(
                 self._stuff(o) or self.is_one(o, _REMOVED_STUFF) for o in x.objects) or clearing)
                 or clearing and "off" in (x.particle, x.lemma.partition("_")[2]))
+            # ("put the lid on and shake it", "take the foil off and bake it": what a cover put on or taken
+            # off covers is what is meant next, not the cover)
+            removed = removed or bool(x.objects) and not x.preps and bool({"on", "off"} & {
+                x.particle, x.lemma.partition("_")[2]}) and all(self.is_one(o, _COVERS) for o in x.objects)
             for word, objs in reversed(x.preps):
                 filling = word == "with" and x.lemma in FILLING     # "fill the pot with water": the water is in it
                 role = "object" if removed and word in _REMOVING else "landmark"

@@ -597,3 +597,14 @@ def test_the_rest_of_a_thing_in_view_is_that_thing(parser, text, expected):
 def test_the_rest_of_a_named_thing_and_the_excess_stay_what_they_say(parser):
     ins = parser.parse_step("Pour the rest of the syrup over the cake and wipe off the excess.").instructions
     assert [(o.noun.lemma, o.coref) for i in ins for o in i.objects] == [("syrup", False), ("excess", False)]
+
+
+@pytest.mark.parametrize("text, expected", [
+    # a cover put on or taken off is no referent of the next pronoun: what it covers is
+    ("Spoon the jam into a clean jar, screw the lid on and keep it in a cool cupboard.", [("jam", True)]),
+    ("Put the oats in the pan, put the lid on and leave it for 10 minutes.", [("oat", True)]),
+    # (with nothing else in view the cover is still what is meant)
+    ("Take the lid off and rinse it.", [("lid", True)]),
+])
+def test_a_cover_put_on_or_taken_off_leaves_what_it_covers_in_view(parser, text, expected):
+    assert _referent(parser, text) == expected
