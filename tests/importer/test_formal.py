@@ -150,6 +150,9 @@ def test_objects_and_complements_refine_the_action(importer, text, concept):
     ("Run a palette knife around the rim of the tin.", "PuttingSomethingSomewhere"),
     ("Run the cord behind the desk.", "PuttingSomethingSomewhere"),
     ("Run the vacuum cleaner over the carpet.", "Vacuuming"),
+    # a food boiled is cooked; a liquid boiled is only brought to the boil
+    ("Boil the eggs for 8 minutes.", "BoilingFood"),
+    ("Boil the syrup for 5 minutes.", "Boiling"),
 ])
 def test_the_action_concept_of_household_commands(importer, text, concept):
     (action,) = _one(importer, text).actions
@@ -195,6 +198,9 @@ def test_things_of_crafts_and_outdoors_are_imported_into_the_knowledge_base(text
     ("Braid the three ropes loosely.", "ShapingSomething"),
     ("Tease the knots apart with your fingers.", "SeparatingSomething"),
     ("Save the cooking water for the sauce.", "Storing"),
+    ("Start the engine again.", "TurningOnPoweredDevice"),
+    ("Level the soil with a rake.", "ShapingSomething"),
+    ("Throw in the bean sprouts.", "AddingSth"),
 ])
 def test_verb_senses_the_golds_gave_an_action_now_have_one(text, action):
     (ins,), _ = get_importer().instructions(text)

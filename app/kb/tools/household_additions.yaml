@@ -686,6 +686,8 @@ refinements:
   - {from: [IntrinsicStateChangeEvent, CausingToBeInACertainCondition, HeatingProcess], to: SimmeringFood, goal_is_a: [SimmeringPoint]}
   - {from: [MaintainingCondition, LeavingAsIs], to: Steeping, goal_is_a: [LiquidTangibleThing, Water], object_is_a: [TeaBag, TeaLeaves, FoodOrDrinkOrIngredient]}
   - {from: [CookingFood], to: BoilingFood, object_is_a: [Noodle, Rice]}
+  # (boiling a food, not a liquid, cooks it: "boil the eggs for 8 minutes"; "boil the syrup" stays Boiling)
+  - {from: [Boiling], exact: true, to: BoilingFood, object_is_a: [Noodle, Rice, Egg-Foodstuff, Potato, Vegetable-Food, Beans-Food, Carrot]}
   - {from: [CookingFood], to: BoilingFood, goal_is_a: [Water]}
   # (poured on, onto or over something; what is poured into something stays PouringSomethingInto,
   # be it a pan, a sink or a cup of coffee)
