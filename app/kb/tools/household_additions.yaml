@@ -738,8 +738,8 @@ refinements:
   - {from: [ThrowingAnObject], to: ThrowingSomethingAway, goal_is_a: [TrashContainer, WasteBasket, Garbage]}
   - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel]}
   - {from: [Cleaning, Scrubbing, Washing, ApplyingStuffToSurface, RemovingSomething], exact: true, to: TeethCleaning, object_is_a: [Tooth]}
-  # ("keep the jam in the fridge", "keep the bulbs in a paper bag": stored there (an oven is a box: not
-  # "keep the cutlets warm in the oven"; nor "keep the cat in another room")
+  # ("keep the jam in the fridge", "keep the bulbs in a paper bag": stored there; not "keep the cutlets
+  # warm in the oven", an oven being a box, nor "keep the cat in another room")
   - {from: [MaintainingCondition], exact: true, to: Storing, goal_prepositions: [in, inside],
      goal_is_a: [Refrigerator, Freezer, Refrigerator-Freezer, Jar, Drawer, Cupboard, Bag, Bowl-Generic]}
 
@@ -757,10 +757,9 @@ preferences:
   OpeningSomething: {}
   ClosingSomething: {}
   TransportationEvent: {object: [HouseholdObject, HouseholdAgent],
-                        goal: [HouseholdObject, HouseholdRegion, HouseholdAgent, HeatLevel, Heat]}
-  # ("apply a second coat": a layer of stuff is what is applied)
-  ApplyingStuffToSurface: {object: [HouseholdObject, HouseholdAgent, LayerOfSubstance],
-                           goal: [HouseholdObject, HouseholdRegion, HouseholdAgent, HeatLevel, Heat]}
+                        goal: &transport_goals [HouseholdObject, HouseholdRegion, HouseholdAgent, HeatLevel, Heat]}
+  # ("apply a second coat": a layer of stuff is what is applied; its goals are a transport's)
+  ApplyingStuffToSurface: {object: [HouseholdObject, HouseholdAgent, LayerOfSubstance], goal: *transport_goals}
   Translation-LocationChange: {goal: [HouseholdRegion, HouseholdObject, HouseholdAgent]}
   DrinkingEvent: {object: [Drink, LiquidTangibleThing, FluidTangibleThing]}
   EatingEvent: {object: [FoodOrDrinkOrIngredient, Meal]}
