@@ -481,3 +481,14 @@ def test_a_sense_annotators_never_gave_the_verb_takes_the_action_they_gave_it_in
     annotations, which attach in every sense they use."""
     ins = _trained_on(_annotated("clip", "clip.v.03", "AttachingSomething", 3), "Clip the sinker onto the line.")
     assert ins.verb.synset != "clip.v.03" and ins.action == "AttachingSomething"
+
+
+@pytest.mark.parametrize("lemma, concept", [
+    ("graze", "Wound"), ("bruise", "Wound"), ("seashell", "Seashell"), ("pond", "BodyOfWater"),
+    ("driveway", "Ground-Outdoors"), ("worm", "Invertebrate-Animal"), ("cash", "Money"),
+    ("rain", "WeatherCondition"), ("repellent", "Coating-Substance"), ("sawhorse", "Object-SupportingFurniture"),
+])
+def test_things_of_first_aid_garden_and_beach_how_tos_have_concepts(untrained, lemma, concept):
+    """A graze cleaned, a seashell rinsed in a pond, a car kept out of the rain: each must reach the
+    knowledge base as a concept, or the instruction is not imported."""
+    assert untrained.noun(lemma).concept == concept

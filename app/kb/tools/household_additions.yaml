@@ -462,6 +462,16 @@ classes:
   # --- round 5 of widening (dev11): shapes, simmering -------------------------------------------
   ShapedPiece: {parents: [Portion], label: "a piece of something given a shape: a square of cloth or dough, a roll of clothes"}
   SimmeringPoint: {parents: [Temperature], label: "simmer: a temperature just below the boil"}
+  # --- round 6 (session 26): outdoor things, first aid, coatings, money --------------------------
+  Seashell: {parents: [SolidTangibleThing, HouseholdObject], label: "a seashell, a shell gathered on a beach"}
+  Invertebrate-Animal: {parents: [EmbodiedAgent, HouseholdAgent], label: "a worm, a larva: a small soft-bodied animal of a garden, a hive or a bait box"}
+  BodyOfWater: {parents: [Place-NonAgent, HouseholdRegion], label: "a pond, a lake, a river, the sea"}
+  Coating-Substance: {parents: [LiquidTangibleThing], label: "a protective coating sprayed or wiped on: water repellent, silicone spray"}
+  Money: {parents: [PortableObject, HouseholdObject], label: "cash: notes and coins"}
+  WeatherCondition: {parents: [HouseholdQuantity], label: "the weather a thing is kept out of or dried in: rain, wind"}
+  Humidity: {parents: [MeasurableQuantity, HouseholdQuantity], label: "humidity: the wetness of the air, kept within a range"}
+  Tangle: {parents: [SolidTangibleThing, HouseholdObject], label: "a tangle: a knotted mass of hair, thread or line"}
+  Wound: {parents: [PhysicalPartOfObject], label: "a cut, a graze, a burn, a bruise, a sting: damage to skin or bark"}
 
 extra_parents:
   HeatingDevice: [HeatSource]
