@@ -150,6 +150,16 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
         if verb is not None:
             # "into the bowl and press/NN/conj again until ...": a command with no object of its own
             t.dep_, t.head, t.pos_, t.tag_, t.lemma_ = "conj", verb, "VERB", "VB", t.lower_
+        verb = _verb_taken_for_conjunct_before_pronoun(lex, t, after)
+        if verb is not None:
+            # "wipe it with a soft cloth and oil/NN/conj it/appos again": no noun is followed by "it";
+            # the word is the next command and the pronoun its object
+            # (what follows the pronoun is the new command's: "... and mash it lightly with a fork")
+            holders = [a for a in t.ancestors if a.i >= verb.i and (a == verb or verb in a.ancestors)]
+            for c in [c for a in holders for c in a.children if c.i > after.i and not c.is_punct]:
+                c.head = t
+            t.dep_, t.head, t.pos_, t.tag_, t.lemma_ = "conj", verb, "VERB", "VB", t.lower_
+            after.dep_, after.head = "dobj", t
         verb = _verb_taken_for_conjunct(lex, t, after)
         if verb is not None:
             # "Tear basil over the salad and scatter/NN/conj grated/VBD Parmesan/dobj on top": the
@@ -328,6 +338,17 @@ def _bare_verb_taken_for_conjunct(lex: Lexicon, t, after):
             or lex.edible_or_stuff(t.lower_) or after is None or not (after.pos_ == "ADV" or after.dep_ == "mark"):
         return None
     return next((a for a in t.ancestors if a.pos_ == "VERB"), None)
+
+
+def _verb_taken_for_conjunct_before_pronoun(lex: Lexicon, t, after):
+    """A base-form verb behind "and" that the parser joined to a noun although an object pronoun
+    follows it ("with a soft cloth and oil/NN it/appos again")."""
+    if t.dep_ != "conj" or t.tag_ != "NN" or list(t.children) or t.i == 0 or after is None \
+            or t.doc[t.i - 1].lower_ not in ("and", "then") or after.lower_ not in ("it", "them") \
+            or after.dep_ not in ("appos", "dobj", "npadvmod", "conj") or not lex.is_base_verb(t.lower_):
+        return None
+    verb = next((a for a in t.ancestors if a.pos_ == "VERB"), None)
+    return verb if after.head.i in (t.i, t.head.i) or after.head == verb else None
 
 
 def _noun_taken_for_adjective(lex: Lexicon, before, t) -> bool:

@@ -186,6 +186,17 @@ def test_a_verb_joined_to_a_landmark_before_an_adverb_is_a_command(parse):
     assert ("into", ("jug",)) in _core(squeeze)[2] and press.verb.lemma == "press"
 
 
+@pytest.mark.parametrize("text, second", [
+    ("Clean the chain with an old rag and oil it lightly.", ("oil", ("chain",), frozenset())),
+    ("Dry the skillet with a towel and oil it while it is still warm.", ("oil", ("skillet",), frozenset())),
+])
+def test_a_word_behind_and_with_an_object_pronoun_is_a_command(parse, text, second):
+    """"with an old rag and oil/NN it/appos": no noun takes "it" behind it; the word is the next
+    command, the pronoun its object, and what follows (how, with what) is that command's."""
+    first, ins = parse(text)
+    assert _core(ins) == second and all(o.noun.lemma != second[0] for p in first.preps for o in p.objects)
+
+
 def test_a_condition_on_that_is_no_statement_about_a_thing(parse):
     """"If that fails, rub ...": not "Batter that sticks ...", a thing described."""
     (ins,) = parse("If that fails, rub a little more wax on it.")
