@@ -205,3 +205,21 @@ def test_things_of_crafts_and_outdoors_are_imported_into_the_knowledge_base(text
 def test_verb_senses_the_golds_gave_an_action_now_have_one(text, action):
     (ins,), _ = get_importer().instructions(text)
     assert ins.action == action
+
+
+@pytest.mark.parametrize("text, action", [
+    # wrapping a box or a dish is wrapping it; only covering a pot or a grill closes it
+    ("Wrap the shoebox in gift paper.", "Wrapping"),
+    ("Wrap the casserole dish in plastic wrap.", "Wrapping"),
+    # laundry is dried as laundry in a dryer or on a clothesline; boots left to dry are dried
+    ("Dry the sheets in the dryer.", "DryingLaundry"),
+    ("Let the boots dry by the door overnight.", "Drying"),
+    ("Dry the sweater flat on a towel.", "Drying"),
+    # oiling a grill greases it (the sense's hypernym "cover" made it closing the grill)
+    ("Oil the grill before you light it.", "Greasing"),
+    # centering a thing puts it in its intended position
+    ("Center the frame on the wall.", "LocatingInIntendedPosition"),
+])
+def test_refinements_that_misfired_on_household_things(text, action):
+    ins = get_importer().instructions(text)[0][0]
+    assert ins.action == action

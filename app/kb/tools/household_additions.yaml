@@ -704,8 +704,9 @@ refinements:
   - {from: [PouringSomethingInto], to: PouringSomethingOnto, goal_prepositions: ["on", "onto", "over", "upon", "on_top_of", "across", "around"]}
   # covering something in a substance ("cover the sponge in soap") is applying the substance
   - {from: [CoveringSomething], exact: true, to: ApplyingStuffToSurface, goal_is_a: [CleaningSubstance, ToiletrySubstance, Polish-Substance, Paint, Food, FoodIngredientOnly]}
-  # (covering a pot or a grill closes it -- with its lid, if anything; with foil or a towel it is covered)
-  - {from: [CoveringSomething], to: ClosingSomething, object_is_a: [Container, Grill-Cooking], instrument_is_a: [ContainerLid, PortalCovering]}
+  # (covering a pot or a grill closes it -- with its lid, if anything; with foil or a towel it is covered;
+  # wrapping a dish or a box in film or paper is no closing, so the rule is exact)
+  - {from: [CoveringSomething], exact: true, to: ClosingSomething, object_is_a: [Container, Grill-Cooking], instrument_is_a: [ContainerLid, PortalCovering]}
   # pushing or pressing a button ("push down the button") is pressing a button
   - {from: [PushingAnObject, Pressing], to: PressingAButton, object_is_a: [Button-ControlDevice]}
   # running a vacuum cleaner over the floor is vacuuming
@@ -746,7 +747,9 @@ refinements:
   - {from: [HeatingFood, HeatingProcess], exact: true, to: Preheating, object_is_a: [HeatingDevice]}
   - {from: [Preheating], exact: true, to: PreheatOven, object_is_a: [Oven]}
   - {from: [ThrowingAnObject], to: ThrowingSomethingAway, goal_is_a: [TrashContainer, WasteBasket, Garbage]}
-  - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel]}
+  # (laundry dried in a dryer or on a clothesline; shoes, a sweater or a hat left to dry, dried flat
+  # or in the shade are dried: the golds give DryingLaundry 1 time in 12 without such a place)
+  - {from: [Drying], exact: true, to: DryingLaundry, object_is_a: [Clothing, BedLinen, ClothTowel], goal_is_a: [ClothesDryer, Clothesline]}
   - {from: [Cleaning, Scrubbing, Washing, ApplyingStuffToSurface, RemovingSomething], exact: true, to: TeethCleaning, object_is_a: [Tooth]}
   # ("keep the jam in the fridge", "keep the bulbs in a paper bag": stored there; not "keep the cutlets
   # warm in the oven", an oven being a box, nor "keep the cat in another room")
