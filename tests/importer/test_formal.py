@@ -223,3 +223,13 @@ def test_verb_senses_the_golds_gave_an_action_now_have_one(text, action):
 def test_refinements_that_misfired_on_household_things(text, action):
     ins = get_importer().instructions(text)[0][0]
     assert ins.action == action
+
+
+@pytest.mark.parametrize("text, action", [
+    ("Light the barbecue grill and close the lid.", "TurningOnHeatingDevice"),
+    ("Light the gas burner under the kettle.", "TurningOnHeatingDevice"),
+    ("Light the candles on the cake.", "CausingToBeInACertainCondition"),
+])
+def test_a_heating_device_lit_is_turned_on_anything_else_set_burning(text, action):
+    ins = get_importer().instructions(text)[0][0]
+    assert ins.action == action

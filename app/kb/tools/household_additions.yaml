@@ -684,6 +684,8 @@ refinements:
   # ("screw the lid back on the jar" closes it: a lid screwed on)
   - {from: [AttachingSomething], exact: true, to: ClosingSomething, object_is_a: [ContainerLid]}
   - {from: [TurningOnPoweredDevice], to: TurningOnHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
+  # (setting a grill or a burner alight turns it on; a candle, tinder or brandy lit is set burning)
+  - {from: [CausingToBeInACertainCondition], exact: true, to: TurningOnHeatingDevice, object_is_a: [HeatingDevice, CookingRange]}
   - {from: [TurningOffPoweredDevice], to: TurningOffHeatingDevice, object_is_a: [HeatSource, Kettle, CookingRange, Oven]}
   - {from: [TurningOnPoweredDevice], to: TurningOnWater, object_is_a: [Tap-FlowControlDevice, Water]}
   - {from: [TurningOffPoweredDevice], to: TurningOffWater, object_is_a: [Tap-FlowControlDevice, Water]}
