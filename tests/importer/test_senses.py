@@ -487,6 +487,7 @@ def test_a_sense_annotators_never_gave_the_verb_takes_the_action_they_gave_it_in
     ("graze", "Wound"), ("bruise", "Wound"), ("seashell", "Seashell"), ("pond", "BodyOfWater"),
     ("driveway", "Ground-Outdoors"), ("worm", "Invertebrate-Animal"), ("cash", "Money"),
     ("rain", "WeatherCondition"), ("repellent", "Coating-Substance"), ("sawhorse", "Object-SupportingFurniture"),
+    ("clarinet", "PhysicalDevice"), ("gesso", "Paint"), ("insulation", "Material-Household"),
 ])
 def test_things_of_first_aid_garden_and_beach_how_tos_have_concepts(untrained, lemma, concept):
     """A graze cleaned, a seashell rinsed in a pond, a car kept out of the rain: each must reach the
