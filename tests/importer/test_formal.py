@@ -219,17 +219,11 @@ def test_verb_senses_the_golds_gave_an_action_now_have_one(text, action):
     ("Oil the grill before you light it.", "Greasing"),
     # centering a thing puts it in its intended position
     ("Center the frame on the wall.", "LocatingInIntendedPosition"),
-])
-def test_refinements_that_misfired_on_household_things(text, action):
-    ins = get_importer().instructions(text)[0][0]
-    assert ins.action == action
-
-
-@pytest.mark.parametrize("text, action", [
+    # a heating device lit is turned on, anything else lit is set burning
     ("Light the barbecue grill and close the lid.", "TurningOnHeatingDevice"),
     ("Light the gas burner under the kettle.", "TurningOnHeatingDevice"),
     ("Light the candles on the cake.", "CausingToBeInACertainCondition"),
 ])
-def test_a_heating_device_lit_is_turned_on_anything_else_set_burning(text, action):
+def test_refinements_that_misfired_on_household_things(text, action):
     ins = get_importer().instructions(text)[0][0]
     assert ins.action == action
