@@ -156,7 +156,7 @@ def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool 
             # the word is the next command and the pronoun its object
             # (what follows the pronoun is the new command's: "... and mash it lightly with a fork")
             holders = [a for a in t.ancestors if a.i >= verb.i and (a == verb or verb in a.ancestors)]
-            for c in [c for a in holders for c in a.children if c.i > after.i and not c.is_punct]:
+            for c in [c for a in holders for c in a.children if c.i > after.i and not c.is_punct and c not in holders]:
                 c.head = t
             t.dep_, t.head, t.pos_, t.tag_, t.lemma_ = "conj", verb, "VERB", "VB", t.lower_
             after.dep_, after.head = "dobj", t
