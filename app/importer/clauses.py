@@ -44,6 +44,8 @@ MAX_STEP_CHARS = 5000
 PROMPT = "Please "      # an imperative cue the tagger knows: "Please place/VB utensils on the table"
 _MODAL_CUE = "You should "   # a verb reading after a modal: "You should flush/VB"
 _CONNECTORS = {",", ";", "and", "or", "then", "&"}
+_MID_CONDITIONS = frozenset({"if", "when", "once"})
+_LETTING = frozenset({"let", "allow"})     # "let it cool and repeat": the thing does the first, the reader the next
 _OPENERS = ("ADV", "PUNCT", "CCONJ", "INTJ", "SPACE")
 _LABELS_PATH = Path(__file__).with_name("data") / "line_labels.txt"
 _BULLET = re.compile("^(\\s*)[\u2022\u25e6\u25aa\u25cf\u25cb\u25a0\u2023\u2043\u2219\u00b7\u25ba\u25b6\u27a4\u2713\u2714]")  # bullets: • ◦ ▪ ● ...
@@ -595,6 +597,13 @@ def _behind_bare_condition(sent: Span, first: Token, lex) -> Token | None:
                 and any(w.pos_ in ("VERB", "AUX") and any(c.dep_ in ("nsubj", "nsubjpass") and first.i < c.i < w.i
                                                           for c in w.children) for w in sent.doc[first.i + 1:v.i]):
             return v
+        # "if you find one lift/VB it off", "if its still runny/NN add/VB more ice": a base form agrees
+        # with no singular subject, so the subject is the condition's and the verb the command
+        if v.i > first.i + 2 and v.tag_ == "VB" and v.is_alpha and lex.is_base_verb(v.lower_) \
+                and not any(c.dep_ in ("aux", "auxpass") for c in v.children) \
+                and any(c.dep_ == "nsubj" and first.i < c.i < v.i and (c.tag_ in ("NN", "CD") or c.lower_ in ("it", "one", "this"))
+                        for c in v.children):
+            return v
     return None
 
 
@@ -624,6 +633,13 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
     out = []
     doc = sent.doc
     for t in sent:
+        if t.lower_ in _MID_CONDITIONS and t.i > sent.start and doc[t.i - 1].text in (",", ";"):
+            # "feel the small bag, if its still runny add/advcl more ice": a condition with no comma
+            # behind it, and the command it leads to, after the sentence's first command
+            v = _behind_bare_condition(sent, t, parser.lex)
+            if v is not None and not any(w.text in (",", ";") for w in doc[t.i:v.i]):
+                out.append(t)
+            continue
         if t.i == sent.start or not t.is_alpha or not parser.lex.is_base_verb(t.lower_):
             continue
         j = t.i - 1
@@ -640,6 +656,11 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
                 and doc[t.i - 1].lower_ == "and" \
                 and any(c.dep_ == "dobj" for c in t.children):
             out.append(t)   # "... with the scouring pad and hose/VB/conj<pad the grate down": a command hung on a noun
+            continue
+        # (a word mostly a noun that acts on nothing is the list's next noun: "between your thumb and finger")
+        if _stranded_command(t) and not (parser.lex.mostly_noun(t.lower_) and not any(
+                c.dep_ in ("dobj", "prt", "prep") for c in t.children)) and _read_as_verb(parser, PROMPT, t, sent):
+            out.append(t)   # "add the milk and the butter and mix/conj<butter until ...": no command reaches it
             continue
         if then and t.tag_ == "VB" and t.dep_ == "advcl" and t.head.i > t.i and any(
                 c.dep_ in ("nsubj", "nsubjpass") and c.i > t.i for c in t.head.children):
@@ -683,6 +704,31 @@ def command_starts(sent: Span, parser: SemanticParser) -> list[Token]:
         if any(_read_as_verb(parser, cue, t, sent) for cue in cues):
             out.append(t)
     return out
+
+
+def _stranded_command(t: Token) -> bool:
+    """"add the milk and the butter and mix/conj<butter until ...", "rinse it under running water and
+    check/conj<running that ...": a base-form verb without a subject that the parse coordinated with a
+    noun or with a verb of another form, where no command's chain of conjuncts reaches it."""
+    if t.dep_ != "conj" or t.tag_ != "VB" or t.pos_ != "VERB" or t.doc[t.i - 1].lower_ not in ("and", "then") \
+            or any(c.dep_ in ("nsubj", "nsubjpass", "aux") for c in t.children):
+        return False
+    head = t.head
+    # (not in a clause about something else: "cats that scratch and kick", "the chicks pip a hole and
+    # then rest")
+    # (but "let it cool/ccomp and repeat": what the thing let be does is no command, the next verb is
+    # one -- as annotators have it nine times in ten)
+    let = head.dep_ in ("ccomp", "xcomp") and head.head.lemma_ in _LETTING and any(
+        c.dep_ in ("dobj", "prep", "prt") for c in t.children)
+    verb = next((a for a in t.ancestors if a.pos_ in ("VERB", "AUX")), None)
+    if verb is not None and (verb.dep_ in ("relcl", "acl") or verb.tag_ not in ("VBG", "VBN") and not let and any(
+            c.dep_ in ("nsubj", "nsubjpass") and c.lower_ != "you" for c in verb.children)):
+        return False
+    chained = head
+    while chained.dep_ == "conj":
+        chained = chained.head
+    return let or head.pos_ in ("NOUN", "PROPN") or head.dep_ in ("dobj", "pobj") and head.pos_ != "ADJ" \
+        or head.pos_ == "VERB" and head.tag_ in ("VBG", "VBN", "VBZ", "VBD") and chained.dep_ != "ROOT"
 
 
 def _closing_verb(t: Token, nxt: Token | None, before: Token, lex) -> bool:

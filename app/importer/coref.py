@@ -167,7 +167,7 @@ class Resolver:
         if not candidates:
             return ()
         # ("a dry one", "the left one": one of the kind; "each one": all of them)
-        plural = None if pronoun.lower_ in REMAINDERS else \
+        plural = None if pronoun.lower_ in REMAINDERS or substitute_one(pronoun) and pronoun.head.lower_ != "with" else \
             pronoun.lower_ in PLURAL_PRONOUNS and not substitute_one(pronoun)
         slot = pronoun.head.lower_ if pronoun.dep_ == "pobj" else "object"
         senses = frozenset(s.name() for s in self.lex.wn.synsets(b.lemma, "v")[:2])

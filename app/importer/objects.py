@@ -177,8 +177,12 @@ class ObjectBuilder:
             # ("with the other one": the other of a pair named before, as "it" would name it)
             # ("buff the screen with a dry one": a tool is no other of the thing worked on; the cloth
             # named before is meant)
+            # (only a described thing sets the kind: "push the skewer into the softest one" names none
+            # of the skewers but one of the eyes found before)
             kind = next((o for o in reversed(b.objects) if o.noun.lemma), None) if substitute_one(tok) and not any(
                 c.lower_ == "other" for c in tok.children) and tok.head.lower_ != "with" else None
+            if kind is not None and not (kind.adjectives or kind.coref):
+                kind = None
             if kind is not None:    # "fold the right corner over the left one": another of the kind just named
                 return [(replace(kind, coref=True, adjectives=(), preps=(), quantity=None, group=(), mentions=()), set())]
             return [(replace(o, coref=True, quantity=None, group=(), mentions=()), set()) for o in self.coref.resolve(tok, b, ante)]

@@ -525,8 +525,22 @@ def test_a_command_with_its_own_condition_behind_a_statement_is_read(parse):
     ("if your elbows feel sore take the brace off, it only takes a minute", ["take_off"]),
     # (a noun that is a verb only rarely is a real subject: "feel" is the condition's, no command)
     ("if your knuckles feel loose take the tape off and start again, its worth the extra minute", ["take_off", "start"]),
+    # ... or a base form whose singular "subject" it cannot agree with: the condition's word
+    ("if you find one lift it off with tape", ["lift"]),
+    ("if its still runny add a spoonful of flour", ["add"]),
 ])
 def test_the_command_behind_a_leading_condition_is_read(parse, text, expected):
+    assert [i.verb.lemma for i in parse(text)] == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("stir the soup and taste it, if its still bland add a pinch more salt", ["stir", "taste", "add"]),
+    ("check the leaves for aphids, if you see one wipe it off with a damp cloth", ["check", "wipe_off"]),
+    ("rinse the jar, if the label is still on soak it in hot water", ["rinse", "soak"]),
+])
+def test_a_condition_with_no_comma_behind_a_command_leads_to_the_next_command(parse, text, expected):
+    """"..., if its still runny add/advcl more ice": the condition after the comma has no comma of
+    its own, and the parser hung the next command on the first."""
     assert [i.verb.lemma for i in parse(text)] == expected
 
 

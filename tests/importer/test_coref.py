@@ -313,6 +313,13 @@ def test_one_after_an_article_and_adjective_stands_for_a_thing_of_the_kind(parse
     assert [(o.noun.lemma, o.coref) for o in ins.objects] == [("towel", True)]
 
 
+def test_one_after_a_thing_not_described_is_of_a_kind_named_before(parser):
+    """"push the straw into the widest one": one of the holes found before, no second straw (and
+    "one" of several things names no plural)."""
+    *_, push = parser.parse_step("Find the three holes in the lid and push the straw into the widest one.").instructions
+    assert [(o.noun.lemma, o.coref) for o in push.preps[0].objects] == [("hole", True)]
+
+
 def test_what_each_one_named_is_one_thing_for_a_later_it(parser):
     """"fill each one with soup, squeeze out the air and seal it": each bag, sealed one at a time."""
     text = "If you use jars, fill each one with hot jam and seal it."

@@ -84,9 +84,14 @@ def test_a_bare_verb_of_the_reader_s_own_body_is_no_command(importer, text):
     assert _commands(importer, text) == ()
 
 
-@pytest.mark.parametrize("text, action", [("Sleep.", "Sleeping"), ("Brush your teeth.", "TeethCleaning")])
+@pytest.mark.parametrize("text, action", [
+    ("Sleep.", "Sleeping"), ("Brush your teeth.", "TeethCleaning"),
+    ("Breathe out through your nose.", "VoluntaryBodyMovement"), ("Breathe in deeply.", "VoluntaryBodyMovement"),
+    ("Comb out the knots with your fingers.", "Grooming"),
+])
 def test_a_body_verb_that_names_an_action_stays(importer, text, action):
-    """WordNet files "sleep" and "brush" (the teeth) with the body verbs; the ontology has them."""
+    """WordNet files "sleep", "breathe", "comb out" and "brush" (the teeth) with the body verbs;
+    the ontology has them (a breath a step asks for is a movement made on purpose)."""
     ins, *_ = _commands(importer, text)
     assert ins.action == action
 
@@ -169,6 +174,21 @@ def test_a_label_of_advice_before_a_colon_is_no_verb(parse):
     ("Wipe the pan if you use it often and keep it dry.", ["wipe"]),                   # the reader's own clause
 ])
 def test_a_verb_with_an_object_coordinated_inside_a_clause_is_the_next_command(text, verbs, importer):
+    instructions, _ = importer.instructions(text)
+    assert [i.verb.lemma for i in instructions] == verbs
+
+
+@pytest.mark.parametrize("text, verbs", [
+    ("Rinse the lentils under running water and check that no stones are left.", ["rinse", "check"]),
+    ("Add the warm milk and the butter and mix until a soft dough forms.", ["add", "mix"]),
+    ("Sand the cut edge with a sanding block and brush the dust off the shelf.", ["sand", "brush"]),
+    ("Hold the knot between your thumb and finger as you pull.", ["hold"]),      # a noun of a pair
+    ("The hens scratch the ground and then rest in the shade.", []),              # what the hens do
+    ("Fill the kettle with fresh water, then let it cool and repeat with vinegar.", ["fill", "let", "repeat"]),
+    ("Hang the shirt up so that the creases fall out and dry.", ["hang_up"]),       # what the creases do
+])
+def test_a_base_verb_the_parser_coordinated_with_a_noun_or_a_participle_is_the_next_command(importer, text, verbs):
+    """"add the milk and the butter and mix/conj<butter": no chain of commands reaches the verb."""
     instructions, _ = importer.instructions(text)
     assert [i.verb.lemma for i in instructions] == verbs
 
