@@ -28,6 +28,7 @@ _QUESTION_MARKS = {"if", "whether"}
 _CHECKING = {"check", "test", "verify", "confirm"}    # verbs that find out whether what "that" says holds
 LETTING = frozenset({"let", "allow", "leave"})    # a causative that may drop its object: "allow to cool"
 CONTINUING = frozenset({"keep", "continue"})    # "keep stirring": keeping on, in the action the gerund names
+STOPPING = frozenset({"stop"})      # "stop stirring once it boils": the stopping is the action
 
 
 def small_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:

@@ -609,8 +609,9 @@ class SemanticParser:
                     if obj is not None:
                         b.last_arg[1].append(obj)
         if not (b.objects or b.preps or b.time) and (b.idiom or any(
-                c.dep_ == "xcomp" and c.tag_ == "VBG" for c in verb.children) and C.continued(verb, b.lemma) is None):
-            return None     # "keep in mind that ...", "consider adding ...": advice, not an action
+                c.dep_ == "xcomp" and c.tag_ == "VBG" for c in verb.children) and C.continued(verb, b.lemma) is None
+                and b.lemma not in C.STOPPING):
+            return None     # "keep in mind that ...", "consider adding ...": advice, not an action ("stop stirring" is one)
         if not (b.objects or b.preps or b.time) and not self.lex.takes_clause(b.lemma.split("_")[0]) and any(
                 c.dep_ == "ccomp" and any(g.dep_ == "nsubj" and g.tag_ not in ("WP", "WDT") for g in c.children) and (c.tag_ in ("VBZ", "VBP", "VBD") or any(
                     g.dep_ == "aux" and g.tag_ == "MD" for g in c.children))

@@ -31,7 +31,10 @@ SPATIAL_PREPS = GOAL_PREPS | LOCATIVE_PREPS | NEXT_HEADS | {"into", "onto", "ove
 PARTICLE_ADVERBS = {"back", "away", "aside", "apart", "out", "up", "down", "over", "off", "in", "on", "alone"}
 # ("turn it back on", "take it apart", "leave the brim alone")
 # "with the skin side down", "with the lid on": a state of the thing named, no instrument or partner
-ABSOLUTE_STATES = {"down", "up", "open", "closed", "shut", "off", "on", "facing", "out", "inside"}
+ABSOLUTE_STATES = {"down", "up", "open", "closed", "shut", "off", "on", "facing", "out", "inside",
+                   "upside", "still", "together", "underneath", "apart", "upright"}
+# "with the headlights 25 feet away/advmod<headlights": where the thing is, said of its noun
+_ABSOLUTE_ADVERBS = frozenset({"away", "upside", "inside", "outside", "underneath", "together", "apart", "ahead"})
 STUFF_PREPS = SPATIAL_PREPS | {"with"}     # phrases a measured or contained stuff hands to its action
 
 
@@ -859,9 +862,21 @@ def absolute_with(p: Token) -> bool:
     if pobj is not None and any(_posed(a) for n in [pobj, *of_chain(pobj)] for a in n.children if a.dep_ == "acl"):
         # "with the bevelled edge of its blade facing up", "with a little coriander scattered on top"
         return True
+    if pobj is not None and any(c.dep_ in ("det", "poss") and c.lower_ != "a" for c in pobj.children) and any(
+            a.dep_ == "acl" and a.tag_ == "VBG" and a.i == pobj.i + 1 for a in pobj.children):
+        return True     # "with the tube running down the inside of the arm": the thing named, doing it
+    if pobj is not None and pobj.tag_ == "JJ" and any(c.dep_ in ("compound", "nsubj") for c in pobj.children):
+        return True     # "let it dry with the lid/compound open/JJ/pobj": the parser made the state the landmark
+    if pobj is not None and any(c.dep_ == "advmod" and c.lower_ in _ABSOLUTE_ADVERBS and c.i > pobj.i
+                                and not any(t.is_punct for t in doc[pobj.i:c.i]) for c in pobj.children):
+        return True     # (not "pat it dry with paper towels, inside and out": the thing's inside)
+    if pobj is not None and any(c.dep_ == "det" and c.lower_ == "no" for c in pobj.children):
+        return True     # "a smooth ball with no cracks", "a cycle with no prewash": what the thing lacks
     if pobj is None or pobj.i + 1 >= len(doc) or doc[pobj.i + 1].lower_ not in ABSOLUTE_STATES:
         return False
     after = doc[pobj.i + 2] if pobj.i + 2 < len(doc) else None     # "with the sauce on the side" is a place
+    if doc[pobj.i + 1].lower_ == "still" and after is not None and (after.pos_ == "ADJ" or after.lower_ in ABSOLUTE_STATES):
+        return True     # "with the zip still open"
     if after is not None and Lexicon.complex_preposition(f"{doc[pobj.i + 1].lower_} {after.lower_}"):
         return False    # "fill it with hot water up to the line": "up to" is a preposition of its own
     return after is None or not after.is_alpha or after.pos_ in ("CCONJ", "SCONJ", "ADP", "ADV", "PART")

@@ -30,6 +30,9 @@ def test_a_relative_clause_that_says_where_the_thing_is_keeps_its_place(parse):
 @pytest.mark.parametrize("text, expected", [
     ("Choose a pot with a drainage hole.", ("choose", ("pot",), frozenset())),
     ("Select two lemons with thin skins.", ("select", ("lemon",), frozenset())),
+    ("Put on a jacket with a hood.", ("put_on", ("jacket",), frozenset())),      # what one wears has it
+    ("Wear gloves with long cuffs.", ("wear", ("glove",), frozenset())),
+    ("Set aside any pears with soft spots.", ("set_aside", ("pear",), frozenset())),
     ("Cover the crack in the vase with tape.", ("cover", ("crack",), frozenset({("with", ("tape",))}))),
     ("Fill the holes between the tiles with grout.", ("fill", ("hole",), frozenset({("with", ("grout",))}))),
     ("Mist the seedlings in their trays twice a day.", ("mist", ("seedling",), frozenset())),

@@ -193,6 +193,13 @@ def test_a_base_verb_the_parser_coordinated_with_a_noun_or_a_participle_is_the_n
     assert [i.verb.lemma for i in instructions] == verbs
 
 
+@pytest.mark.parametrize("text", ["Once the jam boils, stop stirring.", "Stop kneading as soon as the dough is smooth."])
+def test_stopping_what_one_does_is_a_command(importer, text):
+    """"stop stirring": unlike "consider adding", the gerund is what the reader stops doing now."""
+    (ins,), _ = importer.instructions(text)
+    assert (ins.verb.lemma, ins.action, ins.objects) == ("stop", "Stopping", ())
+
+
 def test_the_command_behind_a_numbered_heading_is_parsed_without_the_heading_s_space(importer):
     """"Step 6: Switch everything off again, pour ...": with a leading space token the small model
     made "Switch" a clause of "pour"."""

@@ -109,6 +109,14 @@ def test_a_for_phrase_is_a_purpose_unless_the_verb_seeks_it(parse, text, expecte
     ("Put the steaks on the tray with the fat side up.", ("put", ("steak",), frozenset({("on", ("tray",))}))),
     ("Serve the fish with the sauce on the side.",
      ("serve", ("fish",), frozenset({("with", ("sauce",)), ("on", ("side",))}))),
+    # the parser made the state the landmark, or a participle or an adverb says it of the thing
+    ("Let the box dry in the sun with the lid open.", ("let", ("box",), frozenset({("in", ("sun",))}))),
+    ("Hang the coat on the door with the zip still open.", ("hang", ("coat",), frozenset({("on", ("door",))}))),
+    ("Strap the splint to the leg with the padding running along the inside of the knee.",
+     ("strap", ("splint",), frozenset({("to", ("leg",))}))),
+    ("Let the hat dry on a towel with the brim upside down.", ("let", ("hat",), frozenset({("on", ("towel",))}))),
+    # what the thing lacks is no instrument either
+    ("Shape the dough into a ball with no cracks.", ("shape", ("dough",), frozenset({("into", ("ball",))}))),
 ])
 def test_with_and_a_state_is_how_the_thing_lies_not_an_instrument(parse, text, expected):
     (ins,) = parse(text)
