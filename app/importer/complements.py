@@ -79,14 +79,15 @@ def let_clause(verb: Token, lemma: str, lex: Lexicon) -> Token | None:
 
 
 def continued(verb: Token, lemma: str) -> Token | None:
-    """"keep stirring for 2 minutes", "keep wrapping over the first layer": the gerund a verb of
-    continuing governs, neither with an object (the golds annotate the command as *keep*, its
-    action as the gerund's, its phrases as the command's)."""
+    """"keep stirring for 2 minutes", "keep adding lemons until the jar is full": the gerund a verb
+    of continuing governs, which has no object of its own (the golds annotate the command as *keep*,
+    its action as the gerund's, the gerund's objects and phrases as the command's)."""
     if lemma not in CONTINUING or any(c.dep_ == "dobj" for c in verb.children):
         return None
-    # ("keep stirring the sauce" stirs the sauce: a gerund with an object of its own is the command)
+    # ("continue stirring the sauce" stirs the sauce: only "keep" takes the gerund's object, as the
+    # golds have it four times of four)
     return next((c for c in verb.children if c.dep_ == "xcomp" and c.tag_ == "VBG" and c.i > verb.i
-                 and not any(g.dep_ == "dobj" and not S.how_often(g) for g in c.children)), None)
+                 and (lemma == "keep" or not any(g.dep_ == "dobj" and not S.how_often(g) for g in c.children))), None)
 
 
 def complement(verb: Token, lemma: str, small: Token | None, lex: Lexicon) -> Word | None:

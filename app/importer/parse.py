@@ -266,6 +266,9 @@ class SemanticParser:
         b.quantity_tokens |= {d.i for d in measures}    # (for the amount in the other unit, an aside)
         let = (C.let_clause(verb, lemma, self.lex) or C.continued(verb, lemma)) if small is None else None
         prep_toks += [p for p in let.children if p.dep_ == "prep"] if let is not None else []   # "let stand for 5 minutes"
+        if let is not None and let.tag_ == "VBG" and not dobjs:
+            # "keep adding lemons": what the continued gerund acts on (not "stir every minute", how often)
+            dobjs += [c for c in let.children if c.dep_ == "dobj" and not S.how_often(c)]
         b.gaps = S.gapped(verb, dobjs, prep_toks)   # "... and the plates in the bottom rack"
         b.skip = {g.i for g, _ in b.gaps}
         b.object_end = max((d.right_edge.i for d in dobjs), default=-2)
@@ -296,8 +299,8 @@ class SemanticParser:
                         and not (tok.tag_ == "JJR" and tok.dep_ == "conj" and self.lex.has_noun(tok.lower_)):
                     continue        # "leave whole": an object complement, not a thing acted on ("turn on light",
                     #                 "pour liquid onto it" are)
-                if d.dep_ != "pobj" and self.lex.adverb_only(tok):
-                    continue        # "store it indoors": where, not what
+                if d.dep_ != "pobj" and (self.lex.adverb_only(tok) or tok.lower_ == "round" and not list(tok.children)):
+                    continue        # "store it indoors": where, not what ("wipe the plate round/dobj": which way)
                 if tok.lower_ in phrase_words()["quantifiers"] and not any(c.dep_ == "prep" for c in tok.children):
                     continue        # "don't sand off too much": how much, no thing
                 if b.lemma in _REDOING and tok.lower_ in _WHAT_WAS_DONE:

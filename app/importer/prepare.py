@@ -32,6 +32,9 @@ from app.importer.lexicon import Lexicon
 _CLAUSE_TAKERS = frozenset({"let", "make", "have", "help", "watch", "see", "hear", "feel"})
 # "DON'T add ice", "DONT": the tokenizer splits a contraction only in lower or title case
 _CAPS_NEGATION = re.compile(r"\b(?:DON|DOESN|DIDN|CAN|WON|ISN|AREN|SHOULDN)['\u2019]?T\b")
+# the fillers of chat-written how-tos ("a thick paste like wallpaper paste lol", "btw if ..."): no word
+# of the sentence, though the tagger makes them nouns
+_CHAT_FILLERS = re.compile(r"\b(?:lol|lmao|rofl|haha(?:ha)*|btw|imo|imho|tbh|fyi|smh)\b", re.IGNORECASE)
 
 
 _SHOUTED = re.compile(r"\b[A-Z]{2,}\b(?!\s*:)")
@@ -54,8 +57,18 @@ def _unshouted(lex: Lexicon, text: str) -> str:
     return _SHOUTED.sub(lower, text)
 
 
+def _filler_blank(m: re.Match) -> str:
+    """A chat filler blanked, of its own length; between two words it still ends the clause before it
+    ("dont open it in the wind lol it goes everywhere")."""
+    text, start, end = m.string, m.start(), m.end()
+    between = start > 1 and text[start - 2].isalnum() and text[start - 1] == " " \
+        and text[end:end + 1] == " " and text[end + 1:end + 2].isalnum()
+    return ("," + " " * (len(m.group(0)) - 1)) if between else " " * len(m.group(0))
+
+
 def prepare_doc(nlp: Language, lex: Lexicon, text: str, lowercase_initial: bool = True) -> Doc:
     text = _CAPS_NEGATION.sub(lambda m: m.group(0).capitalize(), text)     # (same length: offsets hold)
+    text = _CHAT_FILLERS.sub(_filler_blank, text)
     text = _unshouted(lex, text)
     doc = nlp(text)
     fixed = _lowercase_initial_verbs(lex, doc) if lowercase_initial else text

@@ -297,8 +297,10 @@ def object_head(dobj: Token, verb: Token, lex: Lexicon) -> Token:
                        and c.pos_ in ("NOUN", "PROPN")), None)
         if before is not None:
             return before
-    if dobj.tag_ == "NN" and lex.tagged_count(dobj.lower_, "r") >= 10 * max(1, lex.tagged_count(dobj.lower_, "n")):
+    if dobj.tag_ == "NN" and (lex.tagged_count(dobj.lower_, "r") >= 10 * max(1, lex.tagged_count(dobj.lower_, "n"))
+                              or dobj.lower_ == "round"):
         # "stir the eggnog/compound well/NN": a word used ten times as often as an adverb says how
+        # ("wipe the record/compound round/NN in a circle": which way, as "swirl the pot round")
         before = next((c for c in dobj.children if c.dep_ == "compound" and c.i == dobj.i - 1 and c.pos_ in ("NOUN", "PROPN")), None)
         if before is not None:
             return before
@@ -508,8 +510,11 @@ def after_verb_or_object(verb: Token, tok: Token) -> bool:
     """``tok`` follows the verb or its direct object at once: the place of a particle ("put them
     away", "put the toaster and the kettle back")."""
     objects = {t.i for c in verb.children if c.dep_ == "dobj" for t in c.subtree}
-    # "plug the fridge back in": another particle may stand between
-    return tok.i > verb.i and all(i in objects or verb.doc[i].lower_ in PARTICLE_ADVERBS for i in range(verb.i + 1, tok.i))
+    # "plug the fridge back in": another particle may stand between, and so may "right" ("turn the heat
+    # right down"; but "pull it all the way out" pulls it, as the golds have it)
+    doc = verb.doc
+    far = {i for i in range(verb.i + 1, tok.i) if doc[i].lower_ in ("right", "straight")}
+    return tok.i > verb.i and all(i in objects or i in far or doc[i].lower_ in PARTICLE_ADVERBS for i in range(verb.i + 1, tok.i))
 
 
 def after_participle(verb: Token, participle: Token) -> bool:
@@ -1220,4 +1225,6 @@ def verb_taken_for_noun(d: Token, lex) -> bool:
     long), is the next command."""
     if d.dep_ != "conj" or d.pos_ != "NOUN" or d.tag_ != "NN" or list(d.children) or d.i + 1 >= len(d.doc):
         return False
-    return d.doc[d.i - 1].lower_ == "and" and d.doc[d.i + 1].lower_ in ("until", "for") and lex.is_base_verb(d.lower_)
+    # (not a further thing of the list, of the kind of the one before: "add the lemons and salt until ...")
+    return d.doc[d.i - 1].lower_ == "and" and d.doc[d.i + 1].lower_ in ("until", "for") and lex.is_base_verb(d.lower_) \
+        and not (lex.same_kind(d, d.head) and lex.mostly_noun(d.lower_))

@@ -214,6 +214,11 @@ def test_a_verb_the_parser_took_for_a_noun_behind_and_before_until_is_a_command(
         ("put", "PuttingSomethingSomewhere"), ("pulse", "ChoppingSomething")]
     instructions, _ = importer.instructions("Add the flour and sugar for the crust.")
     assert [i.verb.lemma for i in instructions] == ["add"]
+    # (a further thing of the kind of the one before is the list's: no salting)
+    instructions, _ = importer.instructions("Pack in the lemon wedges and salt until the jar is full.")
+    assert [i.verb.lemma for i in instructions] == ["pack"]
+    instructions, _ = importer.instructions("Pour in the milk and the oil and mix until a soft dough forms.")
+    assert [i.verb.lemma for i in instructions] == ["pour", "mix"]     # (a mix is food too, but mostly a verb)
 
 
 def test_a_verb_behind_a_clause_with_a_particle_read_as_a_preposition_is_the_next_command(importer):

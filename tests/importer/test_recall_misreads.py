@@ -253,3 +253,17 @@ def test_a_thing_tagged_as_a_verb_behind_its_adjective_is_the_object(parse, text
     """"the warm/JJ felt/VBD", "a loaf pan/VBP": the word tagged as a verb is the thing acted on."""
     ins = parse(text)[-1]
     assert _core(ins)[1:] == ((thing,), frozenset(phrases))
+
+
+def test_the_fillers_of_chat_written_text_are_no_things(parse):
+    """"dont use cooking oil lol": the tagger makes "lol" the noun of the phrase."""
+    wiped, used = parse("wipe the chain with a rag. dont use cooking oil lol")
+    assert _core(used) == ("use", ("cooking_oil",), frozenset())
+
+
+def test_round_behind_the_object_says_which_way_not_what(parse):
+    """"wipe the record/compound round/NN in a circle": the record is wiped, round and round."""
+    for text, thing in [("rub the mirror round in a circle with the soft cloth", "mirror"),
+                        ("wipe the plate round in a circle with a dry towel", "plate")]:
+        (ins,) = parse(text)
+        assert [o.noun.lemma for o in ins.objects] == [thing]

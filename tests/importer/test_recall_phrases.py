@@ -15,6 +15,8 @@ from .conftest import core as _core
     ("Hang the jacket back up.", ("hang_up", ("jacket",), frozenset())),
     ("Put the cups back in the cupboard.", ("put_back", ("cup",), frozenset({("in", ("cupboard",))}))),
     ("Put the lid back first.", ("put_back", ("lid",), frozenset())),      # "back" hung on "first"
+    ("Turn the gas right down.", ("turn_down", ("gas",), frozenset())),     # how far, between
+    ("Pull the drawer all the way out.", ("pull", ("drawer",), frozenset())),       # how far: no particle
 ])
 def test_a_particle_behind_the_object_and_another_particle_joins_when_wordnet_has_the_verb(parse, text, expected):
     (ins,) = parse(text)

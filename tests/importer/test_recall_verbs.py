@@ -93,6 +93,9 @@ def test_start_by_doing_is_the_doing(parse, text, expected):
     # (as the golds have it: keeping on, in the action the gerund names; test_clauses.py)
     ("Keep stirring until the chocolate has melted completely.", [("keep", (), frozenset())]),
     ("Continue stirring the sauce.", [("stir", ("sauce",), frozenset())]),
+    # what "keep" goes on doing to a thing is kept on with: the thing is the command's
+    ("Keep adding flour until the dough stops sticking.", [("keep", ("flour",), frozenset())]),
+    ("Keep feeding the rope through the loop.", [("keep", ("rope",), frozenset({("through", ("loop",))}))]),
 ])
 def test_keep_doing_is_the_doing(parse, text, expected):
     assert [_core(i) for i in parse(text)] == expected
