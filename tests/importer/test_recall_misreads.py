@@ -267,3 +267,13 @@ def test_round_behind_the_object_says_which_way_not_what(parse):
                         ("wipe the plate round in a circle with a dry towel", "plate")]:
         (ins,) = parse(text)
         assert [o.noun.lemma for o in ins.objects] == [thing]
+
+
+@pytest.mark.parametrize("text, things", [
+    ("stir in a pinch more sugar", ["sugar"]),
+    ("add a handful more rice and beans", ["rice", "bean"]),
+])
+def test_an_amount_before_more_is_no_thing_of_its_own(parse, text, things):
+    """"add a pinch/dobj more salt/dobj": the parser made the amount a second object."""
+    (ins,) = parse(text)
+    assert sorted(o.noun.lemma for o in ins.objects) == sorted(things)
