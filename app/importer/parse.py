@@ -227,7 +227,7 @@ class SemanticParser:
         lemma, dobjs, small, taken = self._object_tokens(verb, lemma, bool(particles), prep_toks, forced_object)
         dobjs = [d for d in dobjs if all(d.i != g.i for _, g in landed)]
         # "add a pinch/dobj more salt/dobj": the amount of the object behind it, no thing of its own
-        dobjs = [d for d in dobjs if not (Q.unit_of(d) is not None and Q.unit_of(d).kind == "amount" and any(
+        dobjs = [d for d in dobjs if not ((unit := Q.unit_of(d)) is not None and unit.kind == "amount" and any(
             e.i > d.i and any(c.dep_ == "amod" and c.lower_ == "more" and c.i == d.i + 1 for c in e.children) for e in dobjs))]
         rest = S.listed_as_subject(verb, dobjs)
         dobjs += [rest] if rest is not None else []     # "put the cabbage, the carrots and the onion in ..."
